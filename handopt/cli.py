@@ -78,7 +78,8 @@ def cmd_manifold_sweep(args):
     base = ManifoldConfig(method=args.method, n_inducing=args.inducing, max_iter=args.max_iter, dataset_seed=args.seed)
     df = _dataset_for(args)
     with _progress(len(gammas), "sweep") as bar:
-        table = sweep(df, base, gammas, progress=lambda r: (bar.update(1), bar.set_postfix(g=r["gamma_bc"], test=f"{r['ai_test']:.1f}")))
+        table = sweep(df, base, gammas, progress=lambda r: (bar.update(1), bar.set_postfix(g=r["gamma_bc"], test=f"{r['ai_test']:.1f}")),
+                      fit_progress=_progress)
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     table.to_csv(out, index=False)
@@ -122,32 +123,85 @@ def cmd_score(args):
         print(f"{res['hand']}: AI = {res['ai']:.3f} %{extra} over {res['n_samples']} samples")
 
 
-def _score_file(fm, args):
-    import torch
-
-    from .evaluate import poses_of
-    from .sampling import sample_actuators
+def _load_hand_file(args, command):
+    """A URDF/MJCF hand from ``args.hand`` with the --tip, --palm, --actuation (and --hand-length) options."""
     from .urdf import load_hand
 
     if not args.tip:
-        raise CLIError("score: a URDF/MJCF hand needs five --tip LINK[@x,y,z] options, thumb first")
-    hl = args.hand_length / 1000 if args.hand_length else None
-    model, act, sampling, hl = load_hand(args.hand, args.tip, args.palm, args.actuation, hl, args.samples or 20000)
+        raise CLIError(f"{command}: a URDF/MJCF hand needs five --tip LINK[@x,y,z] options, thumb first")
+    hl = args.hand_length / 1000 if getattr(args, "hand_length", None) else None
+    return load_hand(args.hand, args.tip, args.palm, args.actuation, hl, getattr(args, "samples", None) or 20000)
+
+
+def _score_file(fm, args):
+    from .evaluate import poses_of
+    from .sampling import sample_actuators
+
+    model, act, sampling, hl = _load_hand_file(args, "score")
     u = sample_actuators(act, sampling, seed=args.seed, n=args.samples)
     if args.sweep_length:
         lengths = np.arange(args.sweep_length[0], args.sweep_length[1] + 1e-9, args.sweep_length[2]) / 1000
         best = (-1.0, None)
         curve = []
-        for L in lengths:
-            ai = fm.ai(poses_of(model, act, u, float(L), fm))
-            curve.append((float(L * 1000), ai))
-            if ai > best[0]:
-                best = (ai, float(L))
+        with _progress(len(lengths), "hand-length sweep") as bar:
+            for L in lengths:
+                ai = fm.ai(poses_of(model, act, u, float(L), fm))
+                curve.append((float(L * 1000), ai))
+                if ai > best[0]:
+                    best = (ai, float(L))
+                bar.update(1)
         return {"hand": Path(args.hand).stem, "ai": best[0], "n_samples": int(len(u)), "hand_length_mm": best[1] * 1000,
                 "sweep": curve, "palm": model.palm, "joints": model.joint_names}
     ai = fm.ai(poses_of(model, act, u, hl, fm))
     return {"hand": Path(args.hand).stem, "ai": ai, "n_samples": int(len(u)), "hand_length_mm": hl * 1000,
             "palm": model.palm, "joints": model.joint_names}
+
+
+# -- render ----------------------------------------------------------------------------------
+def cmd_render(args):
+    from .render import load_hand_yaml, render_hand
+
+    if (args.hand is None) == (args.study is None):
+        raise CLIError("render: give either a hand (reference name, hands/*.yaml or URDF/MJCF file) or --study NAME")
+    kw = {}
+    if args.study:
+        from .export import select_trial, trial_spec
+        from .study import load_study
+
+        trial = select_trial(load_study(args.study, _study_storage(args)), args.trial)
+        hand = trial_spec(trial)
+        kw["name"] = f"study {args.study}, trial {trial.number} (AI {trial.user_attrs['ai']:.2f} %)"
+    elif Path(args.hand).suffix.lower() in (".yaml", ".yml"):
+        hand, kw["actuation"], kw["hand_length"] = load_hand_yaml(args.hand)
+    elif Path(args.hand).suffix.lower() in (".urdf", ".xml", ".mjcf") or Path(args.hand).exists():
+        hand, kw["actuation"], _, kw["hand_length"] = _load_hand_file(args, "render")
+    else:
+        from .hands import get_hand
+
+        hand = get_hand(args.hand)
+    elev, azim = args.view
+    render_hand(hand, args.output, posture=args.posture, elev=elev, azim=azim, **kw)
+    print(f"wrote {args.output}")
+
+
+def _add_render_parser(sub):
+    r = sub.add_parser("render", help="3-D drawing of a hand (reference, hands/*.yaml, URDF/MJCF, or a study trial)")
+    r.add_argument("hand", nargs="?", help="reference hand name, hands/NAME.yaml, or a URDF/MJCF file")
+    r.add_argument("-o", "--output", required=True, help="PNG file")
+    r.add_argument("--posture", default="open",
+                   help="'open' (every actuator at the start of its range), 'closed' (at its end), or one value per "
+                        "actuator, comma-separated, in the actuation's units: radians (e.g. --posture=0.5,0.2; use "
+                        "'=' when the first value is negative); values outside an actuator's range are refused")
+    r.add_argument("--tip", action="append", help="URDF/MJCF: LINK or LINK@x,y,z[,r,p,y] (5 times, thumb first)")
+    r.add_argument("--palm", help="URDF/MJCF: palm link (default: the tips' nearest common ancestor)")
+    r.add_argument("--actuation", help="URDF/MJCF: actuation YAML (default: every joint independent over its limits)")
+    r.add_argument("--hand-length", type=float, help="URDF/MJCF: hand length in mm (sizes the arrows)")
+    r.add_argument("--study", help="draw a design from this study instead of HAND")
+    r.add_argument("--trial", default="best", help="with --study: 'best' (highest AI) or a trial number")
+    r.add_argument("--storage", help="with --study: Optuna storage (default: the studies' default storage)")
+    r.add_argument("--view", type=float, nargs=2, default=(20.0, -60.0), metavar=("ELEV", "AZIM"),
+                   help="view angles in degrees (x distal points up; default 20 -60: palmar side, from the ulnar side)")
+    r.set_defaults(func=cmd_render)
 
 
 # -- bench -----------------------------------------------------------------------------------
@@ -349,6 +403,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--manifold")
     r.set_defaults(func=cmd_reproduce)
     _add_study_parsers(sub)
+    _add_render_parser(sub)
 
     b = sub.add_parser("bench", help="performance figures (projection, evaluation, fit, memory) vs references")
     b.add_argument("--json", action="store_true", help="print one JSON object with all figures and ratios")

@@ -80,11 +80,12 @@ def score_spec(spec: HandSpec, manifold: FrozenManifold | None = None, seed: int
 
 
 def sweep_hand_length(spec: HandSpec, manifold: FrozenManifold | None = None, lengths=None, seed: int = 0,
-                      n_samples: int | None = None) -> tuple[float, float, list[tuple[float, float]]]:
+                      n_samples: int | None = None, progress=None) -> tuple[float, float, list[tuple[float, float]]]:
     """The encoding hand length of maximal AI (the paper's procedure for FRH-4, Section VII-C).
 
     Fingertip frames are computed once; only the position normalisation changes.  Returns
-    (best length [m], its AI, [(length, AI), ...]).
+    (best length [m], its AI, [(length, AI), ...]).  ``progress(total, desc)``, if given, makes a
+    progress bar (a context manager with ``update``) advanced once per length.
     """
     manifold = manifold or load_default()
     lengths = np.arange(0.10, 0.3001, 0.01) if lengths is None else np.asarray(lengths, float)
@@ -95,8 +96,13 @@ def sweep_hand_length(spec: HandSpec, manifold: FrozenManifold | None = None, le
     frames = torch.cat([model.tip_frames(actuators_to_joints(spec.actuation, u[s:s + 50000]))
                         for s in range(0, len(u), 50000)])
     curve = []
+    bar = progress(len(lengths), f"{spec.name} hand lengths") if progress else None
     for L in lengths:
         ai = manifold.ai(manifold.encode(frames, float(L)), fast=True)
         curve.append((float(L), ai))
+        if bar is not None:
+            bar.update(1)
+    if bar is not None:
+        bar.close()
     best = max(curve, key=lambda c: c[1])
     return best[0], best[1], curve

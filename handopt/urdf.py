@@ -129,6 +129,8 @@ def _read_actuation(path: str | Path, joint_names: list[str]):
     act = Actuation(full_C, full_q0, ranges, tuple(d.get("names", ())))
     samp = dict(d.get("sampling", {"scheme": "random", "n": 20000}))
     samp.pop("n_points", None)  # informational in hands/*.yaml
+    if "waypoints_deg" in samp:  # the layout of hands/*.yaml
+        samp["waypoints"] = samp.pop("waypoints_deg")
     allowed = {"scheme", "n", "per_actuator", "waypoints", "segments", "per_segment"}
     if set(samp) - allowed:
         raise SpecError(f"--actuation {p}: sampling keys {sorted(set(samp) - allowed)} not allowed; use {sorted(allowed)}")

@@ -71,8 +71,11 @@ def reference_columns(fm) -> dict:
 
 
 def sweep(df: pd.DataFrame, base: ManifoldConfig, gammas=DEFAULT_GAMMAS, extra: list[dict] | None = None,
-          progress=None, with_reference_hands: bool = False, save_dir=None) -> pd.DataFrame:
-    """Fit one model per configuration; returns one row per model."""
+          progress=None, with_reference_hands: bool = False, save_dir=None, fit_progress=None) -> pd.DataFrame:
+    """Fit one model per configuration; returns one row per model.
+
+    ``progress(row)`` is called after each model; ``fit_progress(total, desc)``, if given, makes a
+    progress bar (a context manager with ``update``) for each fit's optimizer iterations."""
     configs = [replace(base, gamma_bc=g) for g in gammas] + [replace(base, **e) for e in (extra or [])]
     rows = []
     rand_poses = None
@@ -83,8 +86,11 @@ def sweep(df: pd.DataFrame, base: ManifoldConfig, gammas=DEFAULT_GAMMAS, extra: 
             fm = FrozenManifold.load(saved)
             rep = {"fit_seconds": fm.meta["fit_seconds"], "cell": fm.grid.cell, "grid_shape": fm.grid.shape,
                    "ai_train": fm.ai_latent(fm.extras["X_train"]), "ai_test": fm.ai_latent(fm.extras["X_test"])}
-        else:
+        elif fit_progress is None:
             fm, rep = fit_manifold(cfg, df)
+        else:
+            with fit_progress(cfg.max_iter, f"fit gamma={cfg.gamma_bc:g}") as bar:
+                fm, rep = fit_manifold(cfg, df, callback=lambda i, nll: bar.update(1) if i else None)
         if rand_poses is None:
             rand_poses = random_hand_poses(fm)
         rand = [fm.ai(Y) for Y in rand_poses]

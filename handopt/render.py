@@ -1,0 +1,366 @@
+"""3-D drawings of hands: segments, joints, joint axes, fingertip frames and the palm outline.
+
+Any hand handopt can score can be drawn: a :class:`~handopt.spec.HandSpec` (reference hands,
+study designs) or a :class:`~handopt.kinematics.HandModel` (imported URDF/MJCF, with its
+actuation).  Everything is drawn in the palm frame (x distal, y radial, z dorsal) in millimetres:
+
+* segments: thick lines between consecutive link-frame origins, one colour per digit; the parts
+  inside the palm (up to the digit's base, see :func:`hand_drawing`) thinner;
+* joints: dots at the joint origins; every revolute joint's axis as a short arrow through the joint
+  (pointing along +axis, so a positive joint angle turns right-handed about it);
+* fingertip frames: a marker on the nail point and an arrow along the nail normal (tip z);
+* palm: the outline polygon of the digit bases and the wrist, plus the palm frame triad.
+
+The posture is given in actuator space: ``"open"`` puts every actuator at the start of its range,
+``"closed"`` at its end, or a sequence of actuator values (the actuation's units: radians for
+rotary drives) is used as is after a range check.
+
+:func:`render_hand` draws on a new figure (or on a given 3-D axes) and returns the figure;
+it works with any matplotlib backend (figures are created without pyplot), so notebooks can show
+the returned figure directly.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+import torch
+
+from .spec import DIGITS, Actuation, HandSpec, SpecError
+
+DIGIT_COLOURS = {"thumb": "#d62728", "index": "#ff7f0e", "middle": "#2ca02c", "ring": "#1f77b4",
+                 "little": "#9467bd"}
+PALM_COLOUR = "#7f7f7f"
+POSTURES = ("open", "closed")
+MAX_PHALANGES = 3  # a digit's base: the proximal end of its last (at most) three phalanges
+
+
+@dataclass
+class HandDrawing:
+    """What :func:`render_hand` draws, in the palm frame, millimetres.
+
+    ``segments``: (start (3,), end (3,), digit or None, in_palm); ``joints``: (name, position (3,),
+    axis unit vector (3,), digit or None); ``tips``: (5, 4, 4) fingertip frames (translation in mm);
+    ``palm_outline``: (k, 3) polygon; ``q``: the joint angles drawn (rad); ``u``: the actuator values.
+    """
+
+    name: str
+    joint_names: list[str]
+    actuator_names: list[str]
+    u: np.ndarray
+    q: np.ndarray
+    segments: list = field(default_factory=list)
+    joints: list = field(default_factory=list)
+    tips: np.ndarray = None
+    palm_outline: np.ndarray = None
+    hand_length_mm: float = 185.2
+
+    def points(self) -> np.ndarray:
+        pts = [self.tips[:, :3, 3]]
+        pts += [np.stack([s[0], s[1]]) for s in self.segments]
+        if self.palm_outline is not None and len(self.palm_outline):
+            pts.append(self.palm_outline)
+        return np.concatenate(pts + [np.zeros((1, 3))])
+
+
+# -- inputs -----------------------------------------------------------------------------------
+def _model_and_actuation(hand, actuation: Actuation | None):
+    from .kinematics import HandModel
+
+    if isinstance(hand, HandSpec):
+        return HandModel.from_spec(hand), actuation or hand.actuation, hand.hand_length
+    if isinstance(hand, HandModel):
+        spec = getattr(hand, "spec", None)
+        if actuation is None:
+            if spec is not None:
+                actuation = spec.actuation
+            else:
+                lo, hi = hand.lower.numpy(), hand.upper.numpy()
+                if not (np.all(np.isfinite(lo)) and np.all(np.isfinite(hi))):
+                    raise SpecError(f"hand {hand.name!r}: joints without finite limits; give an actuation")
+                actuation = Actuation.independent(lo, hi, names=hand.joint_names)
+        if actuation.coupling.shape[0] != hand.n_joints:
+            raise SpecError(f"actuation: coupling has {actuation.coupling.shape[0]} rows, the hand "
+                            f"{hand.name!r} has {hand.n_joints} joints")
+        return hand, actuation, (spec.hand_length if spec is not None else None)
+    raise SpecError(f"hand: expected a HandSpec or a HandModel, got {type(hand).__name__}")
+
+
+def posture_actuators(actuation: Actuation, posture="open") -> np.ndarray:
+    """Actuator values for ``posture``: ``"open"`` (every actuator at the start of its range),
+    ``"closed"`` (at the end), or the values themselves (a sequence, or a comma-separated string)
+    in the actuation's units (radians for rotary drives).  Wrong count or a value outside an
+    actuator's range raises SpecError naming the actuator and its range; nothing is clipped."""
+    names = list(actuation.names)
+    lo, hi = actuation.ranges[:, 0], actuation.ranges[:, 1]
+    if isinstance(posture, str):
+        text = posture.strip()
+        if text == "open":
+            return lo.copy()
+        if text == "closed":
+            return hi.copy()
+        try:
+            values = [float(v) for v in text.split(",")]
+        except ValueError:
+            raise SpecError(f"posture {posture!r}: use one of {POSTURES} or {len(names)} comma-separated actuator "
+                            f"values in radians ({', '.join(names)})") from None
+    else:
+        values = list(np.asarray(posture, dtype=float).reshape(-1))
+    u = np.asarray(values, dtype=float)
+    if u.shape != (len(names),):
+        raise SpecError(f"posture: expected {len(names)} actuator values ({', '.join(names)}), got {u.size}")
+    for k, (name, v) in enumerate(zip(names, u)):
+        if not np.isfinite(v):
+            raise SpecError(f"posture: actuator {name!r} value must be finite, got {v}")
+        if not lo[k] <= v <= hi[k]:
+            raise SpecError(f"posture: actuator {name!r} = {v:g} rad is outside its range {lo[k]:.6g}..{hi[k]:.6g} rad "
+                            f"({np.degrees(lo[k]):.2f}..{np.degrees(hi[k]):.2f} deg)")
+    return u
+
+
+# -- geometry ---------------------------------------------------------------------------------
+def _digit_paths(model) -> list[list[str]]:
+    """For each digit the frame names from the palm down to its tip link."""
+    paths = []
+    for link in model.tip_links:
+        path = model._ancestors(link)
+        paths.append(path[path.index(model.palm):])
+    return paths
+
+
+def _base_index(model, path: list[str], pos: dict[str, np.ndarray], tol: float, own: set) -> int:
+    """Index in ``path`` of the digit's base: the proximal end of its last (at most three) phalanges,
+    a phalanx starting at each distinct position of a revolute joint of this digit alone (joints at
+    one point count once; joints that move several digits, like a palm fold, belong to the palm)."""
+    seen: list[int] = []
+    last = None
+    for i in range(len(path) - 1, 0, -1):
+        f = model.chain.find_frame(path[i])
+        if f.joint.joint_type != "revolute" or path[i] not in own:
+            continue
+        if last is not None and np.linalg.norm(pos[path[i]] - pos[last]) < tol:
+            seen[-1] = i  # same point as the previous joint (e.g. abduction + flexion)
+        else:
+            seen.append(i)
+        last = path[i]
+        if len(seen) > MAX_PHALANGES:
+            seen.pop()
+            break
+    return seen[-1] if seen else len(path) - 1
+
+
+def _convex_outline(points: np.ndarray) -> np.ndarray:
+    """The points on the convex hull of ``points`` in the palm plane (x, y), counter-clockwise."""
+    xy = points[:, :2]
+    order = np.lexsort((xy[:, 1], xy[:, 0]))
+    pts = [int(i) for i in order]
+
+    def cross(o, a, b):
+        return (xy[a, 0] - xy[o, 0]) * (xy[b, 1] - xy[o, 1]) - (xy[a, 1] - xy[o, 1]) * (xy[b, 0] - xy[o, 0])
+
+    hull: list[int] = []
+    for sweep in (pts, pts[::-1]):
+        part: list[int] = []
+        for i in sweep:
+            while len(part) >= 2 and cross(part[-2], part[-1], i) <= 1e-12:
+                part.pop()
+            part.append(i)
+        hull += part[:-1]
+    return points[hull]
+
+
+def hand_drawing(hand, posture="open", actuation: Actuation | None = None,
+                 hand_length: float | None = None) -> HandDrawing:
+    """The coordinates :func:`render_hand` draws for ``hand`` in ``posture`` (see the module doc)."""
+    from .kinematics import _inv_se3
+    from .sampling import actuators_to_joints
+    from .urdf import estimate_hand_length
+
+    model, act, spec_length = _model_and_actuation(hand, actuation)
+    u = posture_actuators(act, posture)
+    q = actuators_to_joints(act, u[None, :]).to(model.dtype)
+    hl = hand_length or spec_length or estimate_hand_length(model)
+    with torch.no_grad():
+        T_all = model.link_frames(q)[:, 0]  # (F, 4, 4) in the chain's root frame
+        T_palm = T_all[model.chain.frame_to_idx[model.palm]]
+        T = (_inv_se3(T_palm) @ T_all).numpy()
+        tips = model.tip_frames(q)[0].numpy().copy()
+    T[:, :3, 3] *= 1000.0
+    tips[:, :3, 3] *= 1000.0
+    idx = model.chain.frame_to_idx
+    paths = _digit_paths(model)
+    pos = {name: T[idx[name], :3, 3] for path in paths for name in path}
+    owner: dict[str, set] = {}
+    for d, path in zip(DIGITS, paths):
+        for name in path:
+            owner.setdefault(name, set()).add(d)
+
+    def digit_of(name):
+        o = owner[name]
+        return next(iter(o)) if len(o) == 1 else None
+
+    drawing = HandDrawing(model.name, list(model.joint_names), list(act.names), u, q[0].numpy(),
+                          tips=tips, hand_length_mm=hl * 1000.0)
+    tol = 1e-6 * 1000.0 * hl
+    outline = [np.zeros(3)]
+    done_segments: set = set()
+    done_joints: set = set()
+    own = {d: {n for n in path if owner[n] == {d}} for d, path in zip(DIGITS, paths)}
+    bases = [_base_index(model, path, pos, tol, own[d]) for d, path in zip(DIGITS, paths)]
+    for d, path, tip, base in zip(DIGITS, paths, tips, bases):
+        outline += [pos[n] for n in path[1:base + 1]]
+        for i in range(1, len(path)):
+            a, b = path[i - 1], path[i]
+            # the palm link's own offsets to the digit mounts are covered by the palm outline
+            if i > 1 and (a, b) not in done_segments and np.linalg.norm(pos[b] - pos[a]) > tol:
+                drawing.segments.append((pos[a], pos[b], digit_of(b), i <= base))
+            done_segments.add((a, b))
+            f = model.chain.find_frame(b)
+            if f.joint.joint_type == "revolute" and f.joint.name not in done_joints:
+                axis = T[idx[b], :3, :3] @ f.joint.axis.detach().cpu().numpy().astype(float)
+                drawing.joints.append((f.joint.name, pos[b], axis / np.linalg.norm(axis), digit_of(b)))
+                done_joints.add(f.joint.name)
+        if np.linalg.norm(tip[:3, 3] - pos[path[-1]]) > tol:  # a tip given as LINK@offset
+            drawing.segments.append((pos[path[-1]], tip[:3, 3], d, False))
+    # the wrist: mirror the middle finger's base through the palm origin (which sits over the middle
+    # of the third metacarpal), across the span of the finger bases
+    finger_bases = np.array([pos[p[b]] for p, b in zip(paths[1:], bases[1:])])
+    mid = finger_bases[1]
+    for y in (finger_bases[:, 1].max(), finger_bases[:, 1].min()):
+        outline.append(np.array([-abs(mid[0]), y, mid[2]]))
+    pts = np.array(outline)
+    drawing.palm_outline = _convex_outline(pts) if len(pts) >= 3 else pts
+    return drawing
+
+
+# -- drawing ----------------------------------------------------------------------------------
+def _title(name: str, drawing: HandDrawing, posture) -> str:
+    if isinstance(posture, str) and posture.strip() in POSTURES:
+        pdesc = {"open": "open (every actuator at its range start)",
+                 "closed": "closed (every actuator at its range end)"}[posture.strip()]
+    else:
+        pdesc = "u = [" + ", ".join(f"{v:.3g}" for v in drawing.u) + "] rad"
+    names = drawing.actuator_names
+    listed = f" ({', '.join(names)})" if len(names) <= 4 and names != drawing.joint_names else ""
+    return f"{name}: {len(drawing.joint_names)} joints, {len(names)} actuators{listed}\nposture {pdesc}"
+
+
+def draw_hand(ax, drawing: HandDrawing, elev: float = 20.0, azim: float = -60.0,
+              show_axes: bool = True, legend: bool = True) -> None:
+    """Draw ``drawing`` on a 3-D axes (``projection='3d'``)."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    hl = drawing.hand_length_mm
+    if drawing.palm_outline is not None and len(drawing.palm_outline) >= 3:
+        poly = Poly3DCollection([drawing.palm_outline], facecolor="#c9c9c9", edgecolor="#555555",
+                                alpha=0.25, linewidths=1.0)
+        poly.set_gid("palm")
+        ax.add_collection3d(poly)
+    for a, b, d, in_palm in drawing.segments:
+        colour = DIGIT_COLOURS.get(d, PALM_COLOUR)
+        ax.plot(*np.stack([a, b]).T, "-", color=colour, lw=2.0 if in_palm else 5.0,
+                alpha=0.6 if in_palm else 0.95, solid_capstyle="round")
+    if drawing.joints:
+        P = np.array([j[1] for j in drawing.joints])
+        cols = [DIGIT_COLOURS.get(j[3], PALM_COLOUR) for j in drawing.joints]
+        ax.scatter(*P.T, s=28, c=cols, edgecolors="k", linewidths=0.8, depthshade=False, zorder=5, gid="joints")
+    if show_axes:
+        L = 0.09 * hl
+        for name, p, axis, d in drawing.joints:
+            s = p - 0.5 * L * axis
+            ax.quiver(*s, *(L * axis), color="#222222", lw=1.1, arrow_length_ratio=0.35, gid=f"axis:{name}")
+    nail = 0.07 * hl
+    for d, T in zip(DIGITS, drawing.tips):
+        colour = DIGIT_COLOURS[d]
+        p = T[:3, 3]
+        ax.plot([p[0]], [p[1]], [p[2]], linestyle="none", marker="o", ms=8, mfc="white", mec=colour, mew=2.2,
+                gid=f"tip:{d}", label=d)
+        ax.quiver(*p, *(nail * T[:3, 2]), color=colour, lw=1.8, arrow_length_ratio=0.3, gid=f"nail:{d}")
+    # palm frame triad at the origin
+    tri = 0.12 * hl
+    for k, (lab, c) in enumerate((("x", "#b22222"), ("y", "#228b22"), ("z", "#1e3f9e"))):
+        e = np.zeros(3)
+        e[k] = tri
+        ax.quiver(0, 0, 0, *e, color=c, lw=1.2, arrow_length_ratio=0.2, alpha=0.8)
+        ax.text(*(1.2 * e), lab, color=c, fontsize=8)
+    pts = drawing.points()
+    lo, hi = pts.min(0), pts.max(0)
+    centre = (lo + hi) / 2
+    span = np.maximum(hi - lo, 0.35 * (hi - lo).max()) * 1.08 + 1e-3
+    for setter, c, s in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre, span):
+        setter(c - s / 2, c + s / 2)
+    from matplotlib.ticker import MaxNLocator
+
+    for a in (ax.xaxis, ax.yaxis, ax.zaxis):
+        a.set_major_locator(MaxNLocator(5))
+    ax.set_xlabel("x distal [mm]")
+    ax.set_ylabel("y radial [mm]")
+    ax.set_zlabel("z dorsal [mm]")
+    ax.view_init(elev=elev, azim=azim, vertical_axis="x")  # digits point up
+    ax.set_box_aspect(tuple(span))  # equal scaling (after view_init: the aspect follows the vertical axis)
+    if legend:
+        handles = [ax.plot([], [], "-", color=DIGIT_COLOURS[d], lw=4)[0] for d in DIGITS]
+        import matplotlib.lines as mlines
+
+        handles += [mlines.Line2D([], [], color="#222222", marker=r"$\rightarrow$", ms=12, ls="none"),
+                    mlines.Line2D([], [], ls="none", marker="o", mfc="white", mec="k", ms=8)]
+        ax.legend(handles, list(DIGITS) + ["joint axis (+)", "fingertip, arrow: nail normal"],
+                  loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=8, frameon=False)
+
+
+def render_hand(hand, out: str | Path | None = None, posture="open", ax=None, actuation: Actuation | None = None,
+                hand_length: float | None = None, title: str | None = None, name: str | None = None,
+                elev: float = 20.0, azim: float = -60.0, dpi: int = 130):
+    """Draw ``hand`` (HandSpec or HandModel) in ``posture``; write ``out`` (PNG) if given; return the figure.
+
+    ``actuation``: for a HandModel without a spec (an imported URDF), its actuation (default: every
+    joint independent over its limits).  ``hand_length`` (m) sizes the axis and nail arrows
+    (default: the spec's, else estimated from the model).  ``ax``: an existing 3-D axes to draw on.
+    ``title`` replaces the whole title, ``name`` only the hand's name in it; ``elev``, ``azim``: view
+    angles in degrees with x (distal) pointing up.
+    """
+    from matplotlib.figure import Figure
+
+    drawing = hand_drawing(hand, posture, actuation, hand_length)
+    if ax is None:
+        fig = Figure(figsize=(8.5, 7.5))
+        ax = fig.add_subplot(projection="3d")
+    else:
+        fig = ax.figure
+    draw_hand(ax, drawing, elev=elev, azim=azim)
+    ax.set_title(title or _title(name or drawing.name, drawing, posture), fontsize=10)
+    if out is not None:
+        out = Path(out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(out, dpi=dpi, bbox_inches="tight")
+    return fig
+
+
+def load_hand_yaml(path: str | Path, hand_length: float | None = None):
+    """A ``hands/<name>.yaml`` (URDF file name, tips, actuation): returns (HandModel, Actuation, hand length m)."""
+    from .spec import load_yaml
+    from .urdf import load_hand
+
+    p = Path(path)
+    d = load_yaml(p, "hand file")
+    if not isinstance(d, dict) or "urdf" not in d or not isinstance(d.get("tips"), dict):
+        raise SpecError(f"hand file {p}: expected a mapping with keys urdf, tips, actuation (the layout of hands/*.yaml)")
+    missing = [dg for dg in DIGITS if dg not in d["tips"]]
+    if missing:
+        raise SpecError(f"hand file {p}: tips: missing {missing}; give all of {list(DIGITS)}")
+    tips = []
+    for dg in DIGITS:
+        t = d["tips"][dg]
+        xyz = np.asarray(t.get("xyz_mm", [0, 0, 0]), float) / 1000.0
+        rpy = np.radians(np.asarray(t.get("rpy_deg", [0, 0, 0]), float))
+        tips.append(f"{t['link']}@" + ",".join(repr(float(v)) for v in (*xyz, *rpy)))
+    hl = hand_length or (d["hand_length_mm"] / 1000.0 if "hand_length_mm" in d else None)
+    model, act, _, hl = load_hand(p.parent / d["urdf"], tips, None, p, hl)
+    model.name = d.get("name", p.stem)
+    return model, act, hl
+
+
+__all__: Sequence[str] = ("HandDrawing", "hand_drawing", "posture_actuators", "draw_hand", "render_hand",
+                          "load_hand_yaml", "DIGIT_COLOURS")
