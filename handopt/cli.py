@@ -352,6 +352,58 @@ def _add_study_parsers(sub):
     _add_export_args(sub.add_parser("export-urdf", help="a study trial's design as URDF + actuation YAML"))
 
 
+# -- refinement ------------------------------------------------------------------------------
+def cmd_refine(args):
+    import pandas as pd
+
+    from .refine import ALL_KINDS, RefineError, refine_trials
+    from .study import load_config, load_study, open_study
+
+    cfg = load_config(args.config)
+    name = args.study or cfg.name
+    load_study(name, _study_storage(args))         # a clear error when the study does not exist
+    study = open_study(cfg, _study_storage(args), name)  # ... and when it was made by another config
+    kinds = tuple(k.strip() for k in args.kinds.split(",")) if args.kinds else ALL_KINDS
+    try:
+        rows = refine_trials(study, cfg, _manifold(args), args.trials, add=not args.no_add, steps=args.steps,
+                             lr=args.lr, temperature=args.temperature, soft_samples=args.soft_samples,
+                             check_every=args.check_every, kinds=kinds)
+    except RefineError as e:
+        raise CLIError(str(e)) from None
+    df = pd.DataFrame(rows)
+    if args.output:
+        Path(args.output).parent.mkdir(parents=True, exist_ok=True)
+        df.to_csv(args.output, index=False)
+    if args.json:
+        print(df.to_json(orient="records"))
+        return
+    print(df.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    up = int(df["improved"].sum()) if len(df) else 0
+    print(f"{up} of {len(df)} designs improved" + ("" if args.no_add else "; improved designs added to the study "
+                                                   f"{name!r} (user attribute refined_from)"))
+
+
+def _add_refine_parser(sub):
+    r = sub.add_parser("refine", help="gradient refinement of study designs through the soft AI "
+                                      "(continuous parameters; improved designs become new trials)")
+    r.add_argument("config", help="the study's YAML config")
+    r.add_argument("--study", help="study name (default: the config's name)")
+    r.add_argument("--storage", help="Optuna storage of the study")
+    r.add_argument("--trials", default="pareto", help="'pareto' (the AI / actuators front), 'best', or numbers 3,17")
+    r.add_argument("--steps", type=int, default=40, help="gradient steps per design")
+    r.add_argument("--lr", type=float, default=0.03, help="Adam step, as a fraction of each parameter's range")
+    r.add_argument("--temperature", type=float, default=0.25, help="soft AI temperature in cell widths")
+    r.add_argument("--soft-samples", type=int, default=4000,
+                   help="actuator samples in the soft AI (a subset of the study's samples)")
+    r.add_argument("--check-every", type=int, default=5, help="hard AI check every N steps (the best is kept)")
+    r.add_argument("--kinds", help="comma list of parameter kinds: lengths, axes, base, coupling, shape (default: all)")
+    r.add_argument("--no-add", action="store_true", help="report only; do not add refined designs to the study")
+    r.add_argument("-o", "--output", help="CSV of the per-design results")
+    r.add_argument("--manifold")
+    r.add_argument("--json", action="store_true")
+    r.set_defaults(func=cmd_refine)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="handopt", description="Anthropomorphism Index of robotic and prosthetic hands")
     sub = p.add_subparsers(dest="command", required=True)
@@ -404,6 +456,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=cmd_reproduce)
     _add_study_parsers(sub)
     _add_render_parser(sub)
+    _add_refine_parser(sub)
 
     b = sub.add_parser("bench", help="performance figures (projection, evaluation, fit, memory) vs references")
     b.add_argument("--json", action="store_true", help="print one JSON object with all figures and ratios")

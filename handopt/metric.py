@@ -14,6 +14,7 @@ region at ~0 confidence, unlike the paper's Figs. 5 and 8.)  Then ``a_h = sum_i 
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -116,3 +117,115 @@ def hard_ai(X: torch.Tensor, grid: Grid, confidence: np.ndarray | torch.Tensor) 
     a_h = float(c.sum())
     a_r = float(c[occupied(X, grid)].sum())
     return 100.0 * a_r / a_h
+
+
+# ---------------------------------------------------------------------------------------------
+# soft AI: a smooth, differentiable surrogate of hard_ai
+# ---------------------------------------------------------------------------------------------
+# Each latent point m belongs to cell i with a *soft membership* phi_mi in (0, 1): the product
+# over the two latent axes of a logistic box, sigma((u - lo) / t) - sigma((u - hi) / t), where u
+# is the point's coordinate in cell units, [lo, hi) the cell's span and t the temperature (in
+# cell widths).  As t -> 0 the box becomes the cell's indicator, so soft AI -> hard AI; larger t
+# reaches further (a point near an empty cell pulls towards it).  The soft occupancy of a cell
+# is 1 - prod_m (1 - phi_mi) (the probability that at least one point falls in it if each does
+# independently with phi_mi), computed as -expm1(sum_m log1p(-phi_mi)); the sum only visits
+# the (2R+1)^2 cells around each point's own cell, R chosen so that every membership left out
+# is below ``tol``.  Forward and backward run in chunks of points (memory is bounded by the
+# chunk, not by the number of points) and the backward recomputes the memberships.
+MIN_TEMPERATURE = 0.01   # below this a point at a cell centre has phi = 1 to float64 precision
+
+
+def _box(u: torch.Tensor, lo: torch.Tensor, t: float):
+    """Logistic box of width 1 starting at ``lo`` and its derivative in u (stable in both tails)."""
+    a = (u - lo) / t
+    b = a - 1.0 / t
+    # sigma(a) - sigma(b) == sigma(-b) - sigma(-a); use the form whose terms are small
+    pos = b > 0
+    sa, sb = torch.sigmoid(torch.where(pos, -a, a)), torch.sigmoid(torch.where(pos, -b, b))
+    f = torch.where(pos, sb - sa, sa - sb)
+    # sigma'(z) = sigma(z) sigma(-z) is even in z, so both branches give the same derivative
+    df = (sa * (1 - sa) - sb * (1 - sb)) / t
+    return f, df
+
+
+def _reach(temperature: float, tol: float) -> int:
+    # a membership sigma(-d / t) < tol for a cell edge d cells away: d > t log(1 / tol)
+    return int(math.ceil(temperature * math.log(1.0 / tol))) + 1
+
+
+class _LogEmpty(torch.autograd.Function):
+    """S_i = sum_m log(1 - phi_mi) over the grid's cells (flat), chunked over points."""
+
+    @staticmethod
+    def _chunk(U, t, R, shape, need_grad):
+        offs = torch.arange(-R, R + 1, dtype=torch.long)
+        base = torch.floor(U).long()                          # (m, 2) own cell
+        ix = base[:, :1] + offs                               # (m, w)
+        iy = base[:, 1:] + offs
+        fx, dfx = _box(U[:, :1], ix.to(U.dtype), t)
+        fy, dfy = _box(U[:, 1:], iy.to(U.dtype), t)
+        phi = fx[:, :, None] * fy[:, None, :]                 # (m, w, w)
+        valid = ((ix >= 0) & (ix < shape[0]))[:, :, None] & ((iy >= 0) & (iy < shape[1]))[:, None, :]
+        flat = (ix[:, :, None] * shape[1] + iy[:, None, :]).clamp(0, shape[0] * shape[1] - 1)
+        one_m = 1.0 - phi
+        if not need_grad:
+            return flat, valid, torch.log(one_m), None, None
+        return flat, valid, None, (dfx[:, :, None] * fy[:, None, :]) / one_m, (fx[:, :, None] * dfy[:, None, :]) / one_m
+
+    @staticmethod
+    def forward(ctx, U, t, R, shape, chunk):
+        S = torch.zeros(shape[0] * shape[1], dtype=U.dtype)
+        for s in range(0, U.shape[0], chunk):
+            flat, valid, lq, _, _ = _LogEmpty._chunk(U[s:s + chunk], t, R, shape, False)
+            S.index_add_(0, flat[valid], lq[valid])
+        ctx.save_for_backward(U)
+        ctx.args = (t, R, shape, chunk)
+        return S
+
+    @staticmethod
+    def backward(ctx, gS):
+        (U,) = ctx.saved_tensors
+        t, R, shape, chunk = ctx.args
+        gU = torch.zeros_like(U)
+        for s in range(0, U.shape[0], chunk):
+            flat, valid, _, gx, gy = _LogEmpty._chunk(U[s:s + chunk], t, R, shape, True)
+            g = torch.where(valid, gS[flat], torch.zeros((), dtype=U.dtype))
+            # d log(1 - phi) / du = -dphi / (1 - phi)
+            gU[s:s + chunk, 0] = -(g * gx).sum((1, 2))
+            gU[s:s + chunk, 1] = -(g * gy).sum((1, 2))
+        return gU, None, None, None, None
+
+
+def soft_occupancy(X: torch.Tensor, grid: Grid, temperature: float = 0.25, tol: float = 1e-12,
+                   chunk: int = 4096) -> torch.Tensor:
+    """Soft occupancy (n_cells,) in [0, 1) of latent points X (M, 2); differentiable in X."""
+    if not (isinstance(temperature, (int, float)) and math.isfinite(temperature) and temperature >= MIN_TEMPERATURE):
+        raise ValueError(f"temperature: expected a number >= {MIN_TEMPERATURE} (cell widths), got {temperature!r}")
+    if not (0 < tol < 1e-3):
+        raise ValueError(f"tol: expected 0 < tol < 1e-3, got {tol!r}")
+    X = torch.as_tensor(X)
+    if X.ndim != 2 or X.shape[1] != 2:
+        raise ValueError(f"X: expected latent points of shape (M, 2), got {tuple(X.shape)}")
+    if not torch.isfinite(X).all():
+        raise ValueError("X: latent points must be finite (found NaN or inf)")
+    X = X.to(torch.float64)
+    o = torch.as_tensor(grid.origin, dtype=torch.float64)
+    c = torch.as_tensor(grid.cell, dtype=torch.float64)
+    U = (X - o) / c
+    S = _LogEmpty.apply(U, float(temperature), _reach(float(temperature), tol), tuple(grid.shape), int(chunk))
+    return -torch.expm1(S)
+
+
+def soft_ai(X: torch.Tensor, grid: Grid, confidence: np.ndarray | torch.Tensor, temperature: float = 0.25,
+            tol: float = 1e-12) -> torch.Tensor:
+    """Smooth AI (percent, a 0-d tensor differentiable in X): ``100 sum_i c_i o_i / sum_i c_i`` with
+    the soft occupancy ``o_i`` of :func:`soft_occupancy`; tends to :func:`hard_ai` as the
+    temperature (in cell widths) goes to 0."""
+    c = torch.as_tensor(np.asarray(confidence), dtype=torch.float64).reshape(-1)
+    if c.numel() != grid.n_cells:
+        raise ValueError(f"confidence: expected {grid.n_cells} cells, got {c.numel()}")
+    X = torch.as_tensor(X)
+    if X.ndim == 2 and X.shape[0] == 0:
+        return torch.zeros((), dtype=torch.float64)
+    occ = soft_occupancy(X, grid, temperature, tol)
+    return 100.0 * (c * occ).sum() / c.sum()

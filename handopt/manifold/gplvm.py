@@ -123,6 +123,31 @@ def _rbf_bc(y: torch.Tensor, y_train: torch.Tensor, gamma: float) -> torch.Tenso
     return d2.mul_(-0.5 * gamma).exp_()
 
 
+class _BCProjection(torch.autograd.Function):
+    """``X = K_bc(Yc, Yc_train) A`` with a chunked backward to ``Yc``:
+    ``dL/dy_m = -gamma sum_n W_mn (y_m - y_n)``, ``W_mn = (G A^T)_mn K_mn``."""
+
+    @staticmethod
+    def forward(ctx, Yc, Yc_train, A, gamma, bs):
+        out = torch.empty(Yc.shape[0], A.shape[1], dtype=DTYPE)
+        for i in range(0, Yc.shape[0], bs):
+            out[i:i + bs] = _rbf_bc(Yc[i:i + bs], Yc_train, gamma) @ A
+        ctx.save_for_backward(Yc, Yc_train, A)
+        ctx.args = (gamma, bs)
+        return out
+
+    @staticmethod
+    def backward(ctx, G):
+        Yc, Yc_train, A = ctx.saved_tensors
+        gamma, bs = ctx.args
+        gY = torch.empty_like(Yc)
+        for i in range(0, Yc.shape[0], bs):
+            y = Yc[i:i + bs]
+            W = (G[i:i + bs] @ A.T).mul_(_rbf_bc(y, Yc_train, gamma))
+            gY[i:i + bs] = -gamma * (W.sum(1, keepdim=True) * y - W @ Yc_train)
+        return gY, None, None, None, None
+
+
 def _cholesky_jitter(K: torch.Tensor, start: float = 0.0) -> tuple[torch.Tensor, float]:
     """Cholesky factor of ``K + jitter I``, trying the jitter ladder from ``start`` upwards.
 
@@ -620,6 +645,9 @@ class BCGPLVM:
         bs = _check_batch_size(batch_size)
         Ys = _as_matrix(Y, "Y", n_cols=self.Y_train.shape[1])
         Yc_train = self.Y_train - self.y_mean
+        if isinstance(Y, torch.Tensor) and Y.requires_grad:
+            # differentiable in Y (gradient recomputed chunk by chunk, memory ~ batch_size x N)
+            return _BCProjection.apply(Y.to(DTYPE) - self.y_mean, Yc_train, self.A, self.gamma_bc, bs)
         out = torch.empty(Ys.shape[0], self.latent_dim, dtype=DTYPE)
         for i in range(0, Ys.shape[0], bs):
             chunk = Ys[i:i + bs] - self.y_mean

@@ -1,0 +1,348 @@
+"""Gradient refinement of designs through the smooth AI surrogate.
+
+A design found by an Optuna study has discrete choices (joint counts, base joints, which drive
+moves which joint) and continuous parameters (segment lengths, axis orientations, base poses,
+coupling ratios, start angles, actuator ranges, fixed curls, breadth).  :func:`refine_values`
+keeps the discrete choices and climbs the soft AI (:func:`handopt.metric.soft_ai`) in the
+continuous ones, by autograd through the whole chain::
+
+    parameters -> joint origins and axes (design.geometry_tensors) -> q = start + sign ratio u
+    -> fingertip frames (pytorch-kinematics, HandModel.set_geometry) -> 60-D encoding
+    -> back-constraint projection (chunked, differentiable) -> soft AI
+
+The actuator samples are fixed: ``u_k = s_k R_k`` with the normalised samples ``s`` of the
+design's own hard-AI evaluation (the study's sampling and seed), so the surrogate moves with the
+ranges ``R_k`` and a subset of the very samples that the hard AI counts.  Each parameter is
+optimised in its normalised coordinate ``z = (v - low) / (high - low)`` by projected Adam (a
+step that leaves ``[0, 1]`` is projected back onto the box of the design space's bounds; a
+step that makes the design invalid, e.g. a joint sweeping past its limit, is halved until it
+is valid or dropped).  Every ``check_every`` steps the design is built and scored with the
+hard AI under the study's sampling; the best hard-AI design seen (the start included) is the
+result, so refinement never lowers the hard AI.
+
+:func:`refine_trials` does this for trials of a study (``best``, ``pareto`` or numbers) and adds
+each improved design to the study as a new completed trial with the user attribute
+``refined_from`` (the parent's number) and the refinement record, so it appears on the fronts
+and can be exported like any trial.
+"""
+from __future__ import annotations
+
+import json
+import math
+import re
+import time
+from dataclasses import dataclass, field
+from typing import Mapping, Sequence
+
+import numpy as np
+import torch
+
+from .design import DesignError, DesignSpace, geometry_tensors
+from .encoding import encode
+from .kinematics import HandModel
+from .metric import soft_ai
+from .spec import SpecError
+
+# Parameter kinds that refinement can move (design-space key -> kind).
+KINDS = {
+    "lengths": ("len1", "len2", "len3"),
+    "axes": ("tilt_deg", "az_deg", "el_deg"),
+    "base": ("dx", "dy", "dz", "yaw_deg", "pitch_deg", "roll_deg"),
+    "coupling": ("ratio", "start_deg", "range_deg"),
+    "shape": ("curl_deg", "breadth_ratio"),
+}
+ALL_KINDS = tuple(KINDS)
+
+
+class RefineError(ValueError):
+    """A refinement request that cannot be served; the message names the option."""
+
+
+@dataclass
+class RefineResult:
+    values: dict                    # the best design's parameter values (every parameter)
+    hard_start: float
+    hard_best: float
+    soft_start: float
+    soft_end: float
+    steps: int
+    params: list[str]
+    history: list[dict] = field(default_factory=list)   # per hard check: step, soft, hard
+    seconds: float = 0.0
+    n_samples: int = 0
+
+    @property
+    def improved(self) -> bool:
+        return self.hard_best > self.hard_start
+
+
+def param_kind(name: str) -> str | None:
+    """The refinement kind of a design parameter name, or None (not continuous geometry/coupling)."""
+    if name == "breadth_ratio":
+        return "shape"
+    if re.fullmatch(r"a\d+_range_deg", name):
+        return "coupling"
+    key = name.split("_", 1)[1] if "_" in name else name
+    if key[:3] in ("j0_", "j1_", "j2_", "j3_"):
+        key = key[3:]
+    for kind, keys in KINDS.items():
+        if key in keys:
+            return kind
+    return None
+
+
+def refinable(space: DesignSpace, values: Mapping, kinds: Sequence[str] = ALL_KINDS) -> list[str]:
+    """The sampled continuous parameters of ``values``' design that change its fingertip poses:
+    parameters of absent joints, curls of digits without rigid slots, ranges of drives that move
+    no joint, the drive selectors (``act``) and the hand length (AI is scale-free) are left out."""
+    bad = sorted(set(kinds) - set(KINDS))
+    if bad:
+        raise RefineError(f"kinds: unknown {bad}; allowed: {list(KINDS)}")
+    vals = space.complete(values)
+    struct = space.structure(vals)
+    used = set(space.build(vals).spec.actuation.names)
+    out = []
+    for p in space.sampled:
+        if p.kind != "float":
+            continue
+        kind = param_kind(p.name)
+        if kind is None or kind not in kinds:
+            continue
+        m = re.fullmatch(r"(a\d+)_range_deg", p.name)
+        if m:
+            if m.group(1) in used:
+                out.append(p.name)
+            continue
+        if p.name == "breadth_ratio":
+            out.append(p.name)
+            continue
+        d, rest = p.name.split("_", 1)
+        if rest[:3] in ("j0_", "j1_", "j2_", "j3_"):
+            if rest[:2] in struct[d]:
+                out.append(p.name)
+        elif rest == "curl_deg":
+            if len([s for s in struct[d] if s != "j0"]) < 3:
+                out.append(p.name)
+        else:
+            out.append(p.name)
+    return out
+
+
+class SoftObjective:
+    """Soft AI of one design structure as a differentiable function of its continuous parameters.
+
+    ``s``: normalised actuator samples (M, K) in [0, 1] (column k is drive k of the design's
+    actuation, ``u_k = s_k R_k``); the drive ranges start at 0 in the design space.
+    """
+
+    def __init__(self, space: DesignSpace, values: Mapping, wrt: Sequence[str], manifold, s: np.ndarray,
+                 temperature: float = 0.25):
+        self.space, self.manifold, self.temperature = space, manifold, float(temperature)
+        self.wrt = list(wrt)
+        vals = space.complete(values)
+        self.structure = space.structure(vals)
+        design = space.build(vals)
+        self.model = HandModel.from_spec(design.spec)
+        act = design.spec.actuation
+        if not np.allclose(act.ranges[:, 0], 0.0):
+            raise RefineError("refinement expects drive ranges starting at 0 (the design space's convention)")
+        self.s = torch.as_tensor(np.asarray(s, dtype=np.float64))
+        if self.s.ndim != 2 or self.s.shape[1] != act.n_actuators:
+            raise RefineError(f"s: expected (M, {act.n_actuators}) normalised samples, got {tuple(self.s.shape)}")
+        # joint -> (drive column, sign, ratio / start / range parameter names)
+        names = list(design.spec.joint_names)
+        self.rows = []
+        for i, jn in enumerate(names):
+            col = int(np.flatnonzero(act.coupling[i])[0])
+            sign = float(np.sign(act.coupling[i, col]))
+            self.rows.append((self.model.joint_names.index(jn), col, sign, f"{jn}_ratio", f"{jn}_start_deg",
+                              f"{act.names[col]}_range_deg"))
+        self.hand_length = float(vals["hand_length_mm"]) / 1000.0
+
+    def _value(self, name, vals, leaves) -> torch.Tensor:
+        if name in leaves:
+            return leaves[name]
+        return torch.tensor(float(vals[name]), dtype=torch.float64)
+
+    def __call__(self, values: Mapping):
+        """(soft AI 0-d tensor, leaves {name: tensor requiring grad})."""
+        vals = self.space.complete(values)
+        if self.space.structure(vals) != self.structure:
+            raise RefineError("values: the design structure (joint counts / base joints) differs from the objective's")
+        leaves, origins, axes, tips = geometry_tensors(self.space, vals, self.wrt)
+        self.model.set_geometry(origins, axes)
+        self.model.tip_offsets = tips
+        cols = [None] * self.model.n_joints
+        deg = math.pi / 180.0
+        for j, col, sign, rn, sn, an in self.rows:
+            u = self.s[:, col] * (self._value(an, vals, leaves) * deg)
+            cols[j] = self._value(sn, vals, leaves) * deg + sign * self._value(rn, vals, leaves) * u
+        q = torch.stack(cols, 1)
+        Y = encode(self.model.tip_frames(q), self.hand_length, self.manifold.position_scale)
+        X = self.manifold.project(Y)
+        return soft_ai(X, self.manifold.grid, self.manifold.confidence, self.temperature), leaves
+
+
+def normalised_samples(spec, sampling, seed: int, n: int | None) -> np.ndarray:
+    """The design's hard-AI actuator samples, divided by the drive ranges (each column in [0, 1])."""
+    from .sampling import sample_actuators
+
+    u = sample_actuators(spec.actuation, sampling, seed=seed, n=n)
+    R = spec.actuation.ranges[:, 1] - spec.actuation.ranges[:, 0]
+    return (u - spec.actuation.ranges[:, 0]) / R
+
+
+def refine_values(space: DesignSpace, values: Mapping, manifold, sampling, seed: int, n_samples: int | None,
+                  steps: int = 40, lr: float = 0.03, temperature: float = 0.25, soft_samples: int = 4000,
+                  check_every: int = 5, kinds: Sequence[str] = ALL_KINDS, progress=None) -> RefineResult:
+    """Refine one design (see the module docstring); ``progress``: a callable(step) or None."""
+    from .evaluate import score_spec
+
+    for name, v, lo in (("steps", steps, 1), ("check_every", check_every, 1), ("soft_samples", soft_samples, 10)):
+        if not isinstance(v, (int, np.integer)) or v < lo:
+            raise RefineError(f"{name}: expected an integer >= {lo}, got {v!r}")
+    if not (isinstance(lr, (int, float)) and 0 < lr <= 0.5):
+        raise RefineError(f"lr: expected 0 < lr <= 0.5 (a fraction of each parameter's range), got {lr!r}")
+    t0 = time.perf_counter()
+    vals = space.complete(values)
+    wrt = refinable(space, vals, kinds)
+    if not wrt:
+        raise RefineError("the design has no continuous parameter to refine (all fixed in the design space?)")
+
+    def hard(v) -> float:
+        spec = space.build(v, sampling).spec
+        return float(score_spec(spec, manifold, seed=seed, n_samples=n_samples).ai)
+
+    spec0 = space.build(vals, sampling).spec
+    s_all = normalised_samples(spec0, sampling, seed, n_samples)
+    s = s_all[:: max(1, len(s_all) // soft_samples)][:soft_samples]
+    obj = SoftObjective(space, vals, wrt, manifold, s, temperature)
+    lo = np.array([space.by_name[n].low for n in wrt], float)
+    hi = np.array([space.by_name[n].high for n in wrt], float)
+    z = torch.tensor((np.array([vals[n] for n in wrt], float) - lo) / (hi - lo), dtype=torch.float64)
+    z.requires_grad_(True)
+    opt = torch.optim.Adam([z], lr=lr)
+
+    def values_of(zz: np.ndarray) -> dict:
+        v = dict(vals)
+        v.update({n: float(lo[i] + zz[i] * (hi[i] - lo[i])) for i, n in enumerate(wrt)})
+        return v
+
+    hard0 = hard(vals)
+    best_vals, best_hard = dict(vals), hard0
+    history = [{"step": 0, "hard": hard0}]
+    soft0 = soft_end = None
+    cur = dict(vals)
+    for step in range(1, steps + 1):
+        sa, leaves = obj(cur)
+        sa.backward()
+        if soft0 is None:
+            soft0 = float(sa.detach())
+            history[0]["soft"] = soft0
+        soft_end = float(sa.detach())
+        g = np.array([float(leaves[n].grad) if leaves[n].grad is not None else 0.0 for n in wrt]) * (hi - lo)
+        if not np.isfinite(g).all():
+            raise RefineError(f"soft AI gradient is not finite at step {step} (parameters {wrt})")
+        z_old = z.detach().clone()
+        opt.zero_grad()
+        z.grad = torch.as_tensor(-g)  # ascent
+        opt.step()
+        with torch.no_grad():
+            z.clamp_(0.0, 1.0)     # projection onto the design space's box of bounds
+        for _ in range(6):         # a step that breaks the design (joint limits) is halved
+            try:
+                cand = values_of(z.detach().numpy())
+                space.build(cand)
+                break
+            except (DesignError, SpecError):
+                with torch.no_grad():
+                    z.copy_((z + z_old) / 2)
+        else:
+            with torch.no_grad():
+                z.copy_(z_old)
+            cand = values_of(z.detach().numpy())
+        cur = cand
+        if step % check_every == 0 or step == steps:
+            h = hard(cur)
+            history.append({"step": step, "soft": soft_end, "hard": h})
+            if h > best_hard:
+                best_vals, best_hard = dict(cur), h
+        if progress is not None:
+            progress(step)
+    return RefineResult(best_vals, hard0, best_hard, soft0, soft_end, steps, wrt, history,
+                        time.perf_counter() - t0, int(len(s_all)))
+
+
+# ---------------------------------------------------------------------------------------------
+# studies
+# ---------------------------------------------------------------------------------------------
+def select_trials(study, which: str | Sequence[int]):
+    """``best``, ``pareto`` (the max-AI / min-actuators front) or trial numbers."""
+    from .export import select_trial
+    from .study import completed, front_ai_actuators
+
+    if isinstance(which, str) and which == "best":
+        return [select_trial(study, "best")]
+    if isinstance(which, str) and which == "pareto":
+        return front_ai_actuators(completed(study))
+    if isinstance(which, str):
+        try:
+            which = [int(x) for x in which.split(",")]
+        except ValueError:
+            raise RefineError(f"--trials: expected 'best', 'pareto' or trial numbers like 3,17, got {which!r}") from None
+    return [select_trial(study, int(n)) for n in which]
+
+
+def refine_trials(study, cfg, manifold, which="pareto", add: bool = True, progress: bool = True, **kw) -> list[dict]:
+    """Refine the chosen trials of ``study`` (config ``cfg``); improved designs are added to the
+    study as new trials naming their parent.  Returns one summary row per refined trial."""
+    import optuna
+    from tqdm import tqdm
+
+    space = cfg.space()
+    sampling = cfg.sampling.sampling()
+    n = cfg.sampling.n if cfg.sampling.scheme == "random" else None
+    parents = select_trials(study, which)
+    steps = int(kw.get("steps", 40))
+    bar = tqdm(total=steps * len(parents), desc="refine", unit="step", disable=not progress or None)
+    rows = []
+    try:
+        for t in parents:
+            seed = int(t.user_attrs.get("sample_seed", cfg.seed + t.number))
+            bar.set_postfix(trial=t.number)
+            r = refine_values(space, t.params, manifold, sampling, seed, n, progress=lambda _: bar.update(1), **kw)
+            row = {"trial": t.number, "n_actuators": t.user_attrs.get("n_actuators"),
+                   "ai_parent": t.user_attrs.get("ai"), "ai_start": r.hard_start, "ai_refined": r.hard_best,
+                   "soft_start": r.soft_start, "soft_end": r.soft_end, "improved": r.improved,
+                   "n_params": len(r.params), "seconds": round(r.seconds, 2), "new_trial": None}
+            if add and r.improved:
+                design = space.build(r.values, sampling, name=f"{study.study_name}-refined-{t.number}")
+                attrs = _design_attrs(design, r.hard_best, manifold, seed, r.n_samples, cfg.sampling.scheme)
+                attrs.update({"refined_from": t.number, "seconds": r.seconds,
+                              "refine": json.dumps({"steps": r.steps, "params": r.params, "history": r.history,
+                                                    "temperature": kw.get("temperature", 0.25),
+                                                    "soft_start": r.soft_start, "soft_end": r.soft_end})})
+                params = {k: r.values[k] for k in t.distributions}
+                ft = optuna.trial.create_trial(params=params, distributions=t.distributions,
+                                               values=_objectives(cfg, r.hard_best, design),
+                                               user_attrs=attrs)
+                study.add_trial(ft)
+                row["new_trial"] = study.trials[-1].number
+            rows.append(row)
+    finally:
+        bar.close()
+    return rows
+
+
+def _design_attrs(design, ai: float, manifold, seed: int, n_samples: int, scheme: str) -> dict:
+    from .design import spec_to_dict
+
+    return {"ai": float(ai), "n_actuators": design.n_actuators, "n_joints": design.n_joints,
+            "joints_per_digit": design.joints_per_digit, "manifold_hash": manifold.content_hash,
+            "sample_seed": int(seed), "n_samples": int(n_samples), "sampling": scheme,
+            "spec": json.dumps(spec_to_dict(design.spec))}
+
+
+def _objectives(cfg, ai: float, design) -> list[float]:
+    obj = {"ai": float(ai), "actuators": design.n_actuators, "joints": design.n_joints}
+    return [obj[o] for o in cfg.objectives]

@@ -1,0 +1,195 @@
+"""Gradient refinement through the soft AI (handopt.refine) and the soft/hard AI agreement."""
+import json
+
+import numpy as np
+import optuna
+import pytest
+import torch
+
+from handopt.design import DesignError, DesignSpace
+from handopt.evaluate import poses_of, score_spec
+from handopt.kinematics import HandModel
+from handopt.metric import soft_ai
+from handopt.refine import (KINDS, RefineError, SoftObjective, normalised_samples, param_kind, refinable,
+                            refine_trials, refine_values)
+from handopt.sampling import sample_actuators
+from handopt.spec import Sampling
+from handopt.study import front_ai_actuators, completed, load_config, open_study, run_study
+
+optuna.logging.set_verbosity(optuna.logging.WARNING)
+
+
+@pytest.fixture(scope="module")
+def manifold():
+    from handopt.manifold.frozen import load_default
+
+    return load_default()
+
+
+pytestmark = pytest.mark.usefixtures("one_thread")
+
+
+def _design():
+    """A 2-drive design with every kind of continuous parameter active: a rigid slot (curl) on the
+    little finger, a free thumb base axis, tilted flexion axes."""
+    space = DesignSpace({"actuators": [1, 3], "breadth_ratio": [0.40, 0.48]})
+    v = space.template(2)
+    v.update({"index_j1_tilt_deg": 7.0, "thumb_yaw_deg": 41.0, "thumb_j0_el_deg": 20.0, "thumb_j0_az_deg": 150.0,
+              "ring_yaw_deg": -4.0, "little_n_joints": 2, "little_base_joint": False, "little_curl_deg": 12.0,
+              "index_j2_ratio": 0.8, "middle_j1_start_deg": -5.0, "a0_range_deg": 70.0, "a1_range_deg": 80.0})
+    return space, v
+
+
+# one parameter of each kind (and of each sub-kind of the coupling)
+FD_PARAMS = {
+    "lengths": ["index_len2", "thumb_len1"],
+    "axes": ["index_j1_tilt_deg", "thumb_j0_az_deg", "thumb_j0_el_deg"],
+    "base": ["thumb_dx", "thumb_yaw_deg", "thumb_roll_deg", "ring_yaw_deg"],
+    "coupling": ["index_j2_ratio", "middle_j1_start_deg", "a0_range_deg", "a1_range_deg", "thumb_j0_ratio"],
+    "shape": ["little_curl_deg", "breadth_ratio"],
+}
+
+
+def test_every_refinable_parameter_has_a_kind_and_absent_joints_are_left_out():
+    space, v = _design()
+    wrt = refinable(space, v)
+    assert {param_kind(n) for n in wrt} == set(KINDS)
+    assert all(n in wrt for names in FD_PARAMS.values() for n in names)
+    assert "little_j3_ratio" not in wrt and "little_j0_az_deg" not in wrt   # the little finger has j1, j2 only
+    assert "index_curl_deg" not in wrt                                      # no rigid slot on the index
+    assert not any(n.endswith("_act") for n in wrt) and "hand_length_mm" not in wrt
+    assert refinable(space, v, ["lengths"]) == [n for n in wrt if param_kind(n) == "lengths"]
+    with pytest.raises(RefineError, match="kinds"):
+        refinable(space, v, ["colour"])
+
+
+def test_soft_objective_equals_the_soft_ai_of_the_built_design(manifold):
+    space, v = _design()
+    spec = space.build(v).spec
+    s = normalised_samples(spec, Sampling("random", n=300), seed=3, n=None)
+    obj = SoftObjective(space, v, refinable(space, v), manifold, s)
+    val, _ = obj(v)
+    u = sample_actuators(spec.actuation, Sampling("random", n=300), seed=3)
+    Y = poses_of(HandModel.from_spec(spec), spec.actuation, u, spec.hand_length, manifold, fast=False)
+    ref = soft_ai(manifold.project(Y), manifold.grid, manifold.confidence, 0.25)
+    # the URDF route of pytorch-kinematics stores origins in float32 (~1e-8 relative)
+    assert float(val.detach()) == pytest.approx(float(ref), rel=1e-5)
+    assert float(val.detach()) > 1.0
+
+
+def test_soft_ai_gradients_match_central_differences_for_every_parameter_kind(manifold):
+    space, v = _design()
+    spec = space.build(v).spec
+    s = normalised_samples(spec, Sampling("random", n=400), seed=5, n=None)
+    wrt = [n for names in FD_PARAMS.values() for n in names]
+    obj = SoftObjective(space, v, wrt, manifold, s)
+    plain = SoftObjective(space, v, [], manifold, s)
+    val, leaves = obj(v)
+    val.backward()
+    for name in wrt:
+        p = space.by_name[name]
+        h = 1e-5 * (p.high - p.low)
+
+        def f(x):
+            vv = dict(v)
+            vv[name] = x
+            with torch.no_grad():
+                return float(plain(vv)[0])
+
+        fd = (f(v[name] + h) - f(v[name] - h)) / (2 * h)
+        g = float(leaves[name].grad)
+        assert abs(g - fd) <= 1e-3 * abs(fd), (name, g, fd)
+        assert abs(fd) * (p.high - p.low) > 1e-4, name   # the parameter really moves the soft AI
+
+
+def test_soft_and_hard_ai_rank_random_designs_alike(manifold):
+    """Spearman rho over 50 random valid designs of the example study's space (2 000 samples each)."""
+    from scipy.stats import spearmanr
+
+    space = load_config("studies/robot_hand.yaml").space()
+    rng = np.random.default_rng(11)
+    hard, soft = [], []
+    while len(hard) < 50:
+        v = {}
+        for p in space.sampled:
+            if p.kind == "float":
+                v[p.name] = float(rng.uniform(p.low, p.high))
+            elif p.kind == "int":
+                v[p.name] = int(rng.integers(p.low, p.high + 1))
+            else:
+                v[p.name] = p.choices[rng.integers(len(p.choices))]
+        try:
+            spec = space.build(v).spec
+        except DesignError:
+            continue
+        u = sample_actuators(spec.actuation, spec.sampling, seed=len(hard), n=2000)
+        X = manifold.project(poses_of(HandModel.from_spec(spec), spec.actuation, u, spec.hand_length, manifold),
+                             fast=True)
+        hard.append(manifold.ai_latent(X))
+        soft.append(float(soft_ai(X, manifold.grid, manifold.confidence, 0.25)))
+    assert len(set(np.round(hard, 6))) > 30      # the designs really differ
+    rho = spearmanr(hard, soft).statistic
+    assert rho >= 0.9, rho
+
+
+def test_refine_raises_hard_ai_within_bounds_and_keeps_the_structure(manifold):
+    space, v = _design()
+    sampling = Sampling("random", n=3000)
+    r = refine_values(space, v, manifold, sampling, seed=1, n_samples=3000, steps=8, check_every=4,
+                      soft_samples=1500)
+    assert r.hard_start == pytest.approx(score_spec(space.build(v, sampling).spec, manifold, seed=1, n_samples=3000).ai)
+    assert r.improved and r.hard_best > r.hard_start
+    assert r.soft_end > r.soft_start
+    assert r.hard_best == max(h["hard"] for h in r.history)          # the best hard AI seen is kept
+    out = space.complete(r.values)                                   # inside every bound
+    assert space.structure(out) == space.structure(space.complete(v))
+    assert {k for k in v if out[k] != v[k]} <= set(r.params)         # only refinable parameters moved
+    assert score_spec(space.build(out, sampling).spec, manifold, seed=1, n_samples=3000).ai == pytest.approx(r.hard_best)
+
+
+def test_refine_never_returns_a_worse_design(manifold):
+    """With a step far too large the iterates get worse; the start is then returned unchanged."""
+    space, v = _design()
+    r = refine_values(space, v, manifold, Sampling("random", n=1000), seed=2, n_samples=1000, steps=2, lr=0.5,
+                      check_every=1, soft_samples=500, kinds=["base"])
+    assert r.hard_best >= r.hard_start
+    if not r.improved:
+        assert r.values == space.complete(v)
+
+
+def test_refine_rejects_bad_options(manifold):
+    space, v = _design()
+    for kw, field in (({"steps": 0}, "steps"), ({"lr": 2.0}, "lr"), ({"soft_samples": 3}, "soft_samples"),
+                      ({"temperature": 0.0}, "temperature")):
+        with pytest.raises(ValueError, match=field):
+            refine_values(space, v, manifold, Sampling("random", n=200), 0, 200, **kw)
+
+
+def test_refined_designs_join_the_study_with_their_parent(manifold, tmp_path):
+    cfg = load_config({"name": "refine_t", "seed": 4, "n_trials": 3, "objectives": ["ai", "actuators"],
+                       "sampler": {"name": "random"}, "sampling": {"scheme": "random", "n": 1500},
+                       "enqueue_template": True, "design": {"actuators": [1, 2]}})
+    url = f"sqlite:///{tmp_path / 's.db'}"
+    study = run_study(cfg, storage=url, manifold=manifold, progress=False)
+    before = {t.number: t.user_attrs["ai"] for t in completed(study)}
+    rows = refine_trials(study, cfg, manifold, "pareto", progress=False, steps=6, check_every=3, soft_samples=800)
+    assert len(rows) == len(front_ai_actuators([t for t in completed(study) if "refined_from" not in t.user_attrs]))
+    study = open_study(cfg, url)
+    for row in rows:
+        assert row["ai_refined"] >= row["ai_start"] == pytest.approx(before[row["trial"]])
+        if row["improved"]:
+            t = study.trials[row["new_trial"]]
+            assert t.user_attrs["refined_from"] == row["trial"]
+            assert t.values[0] == pytest.approx(row["ai_refined"])
+            rec = json.loads(t.user_attrs["refine"])
+            assert rec["history"][0]["hard"] == pytest.approx(row["ai_start"])
+            # the stored design re-scores to the stored AI
+            from handopt.export import trial_spec
+
+            spec = trial_spec(t)
+            assert score_spec(spec, manifold, seed=t.user_attrs["sample_seed"],
+                              n_samples=t.user_attrs["n_samples"]).ai == pytest.approx(t.values[0])
+    assert any(r["improved"] for r in rows)
+    # the refined designs are on the front now
+    front = front_ai_actuators(completed(study))
+    assert any("refined_from" in t.user_attrs for t in front)
