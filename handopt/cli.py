@@ -404,6 +404,75 @@ def _add_refine_parser(sub):
     r.set_defaults(func=cmd_refine)
 
 
+# -- coupling fit ----------------------------------------------------------------------------
+def cmd_coupling(args):
+    import yaml
+
+    from .coupling import equal_ratios, fit_coupling, human_postures
+    from .evaluate import score_spec
+    from .study import load_config, open_study
+
+    cfg = load_config(args.config)
+    space = cfg.space()
+    if args.trial is not None:
+        from .export import select_trial
+        from .study import load_study
+
+        parent = select_trial(load_study(args.study or cfg.name, _study_storage(args)), args.trial)
+        values, origin = dict(parent.params), f"trial {parent.number}"
+    else:
+        values, origin = space.template(args.actuators), f"template with {args.actuators} actuators"
+    Q, _ = human_postures(args.dataset)
+    fit = fit_coupling(space, values, Q)
+    res = {"structure": origin, "postures": int(len(Q)), "iterations": fit.iterations, "rms_deg": round(fit.rms_deg, 3),
+           "values": {k: fit.values[k] for k in fit.values if k.endswith(("_ratio", "_start_deg", "_sign"))}}
+    if not args.no_score:
+        fm = _manifold(args)
+        sampling = cfg.sampling.sampling()
+        n = cfg.sampling.n if cfg.sampling.scheme == "random" else None
+        for key, v in (("ai_fitted", fit.values), ("ai_given", values), ("ai_equal_ratios", equal_ratios(space, values))):
+            res[key] = score_spec(space.build(v, sampling).spec, fm, seed=cfg.seed, n_samples=n).ai
+    if args.enqueue:
+        study = open_study(cfg, _study_storage(args), args.study)
+        sampled = {p.name for p in space.sampled}
+        study.enqueue_trial({k: v for k, v in fit.values.items() if k in sampled},
+                            user_attrs={"seed_design": "coupling-fit", "coupling_rms_deg": fit.rms_deg})
+        res["enqueued_in"] = study.study_name
+    if args.output:
+        Path(args.output).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.output).write_text(yaml.safe_dump(res, sort_keys=False))
+    if args.json:
+        print(json.dumps(res))
+        return
+    print(f"coupling fit of the {origin} to {res['postures']} human postures: RMS joint error {fit.rms_deg:.2f} deg "
+          f"after {fit.iterations} alternations")
+    if "ai_fitted" in res:
+        print(f"AI: fitted {res['ai_fitted']:.3f} %, as given {res['ai_given']:.3f} %, equal ratios "
+              f"{res['ai_equal_ratios']:.3f} %")
+    for j in fit.joints:
+        print(f"  {j:10s} ratio {fit.values[j + '_ratio']:.3f}  start {fit.values[j + '_start_deg']:7.2f} deg")
+    if args.enqueue:
+        print(f"enqueued in study {res['enqueued_in']!r}: the next `handopt study run` evaluates it first")
+
+
+def _add_coupling_parser(sub):
+    c = sub.add_parser("coupling", help="fit coupling ratios and start angles of a design structure to human "
+                                        "postures (alternating convex solves); optionally enqueue it in a study")
+    c.add_argument("config", help="study YAML: its design space gives the bounds")
+    c.add_argument("--actuators", type=int, default=2, help="structure: the human-like template with K actuators")
+    c.add_argument("--trial", help="structure: this trial of the study ('best' or a number) instead of the template")
+    c.add_argument("--study", help="study name (default: the config's name)")
+    c.add_argument("--storage", help="Optuna storage of the study")
+    c.add_argument("--dataset", help="human postures: a user dataset with q_<joint> columns in degrees "
+                                     "(default: the flat hand and the 33 GRASP final postures)")
+    c.add_argument("--enqueue", action="store_true", help="enqueue the fitted design as the study's next trial")
+    c.add_argument("--no-score", action="store_true", help="skip the AI of fitted / given / equal-ratio couplings")
+    c.add_argument("-o", "--output", help="YAML file of the fitted values and scores")
+    c.add_argument("--manifold")
+    c.add_argument("--json", action="store_true")
+    c.set_defaults(func=cmd_coupling)
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="handopt", description="Anthropomorphism Index of robotic and prosthetic hands")
     sub = p.add_subparsers(dest="command", required=True)
@@ -457,6 +526,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_study_parsers(sub)
     _add_render_parser(sub)
     _add_refine_parser(sub)
+    _add_coupling_parser(sub)
 
     b = sub.add_parser("bench", help="performance figures (projection, evaluation, fit, memory) vs references")
     b.add_argument("--json", action="store_true", help="print one JSON object with all figures and ratios")
