@@ -383,6 +383,26 @@ def cmd_refine(args):
                                                    f"{name!r} (user attribute refined_from)"))
 
 
+def cmd_surrogate(args):
+    from .refine import plot_soft_hard, soft_hard_table
+    from .study import load_config
+
+    cfg = load_config(args.config)
+    fm = _manifold(args)
+    df, rho = soft_hard_table(cfg.space(), fm, n_designs=args.designs, n_samples=args.samples,
+                              temperatures=tuple(args.temperatures), seed=args.seed)
+    out = Path(args.output)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    plot_soft_hard(df, rho, out, title=f"{cfg.name}: {len(df)} random designs, {args.samples} samples each")
+    df.to_csv(out.with_suffix(".csv"), index=False)
+    if args.json:
+        print(json.dumps({"spearman": {f"{t:g}": r for t, r in rho.items()}, "n_designs": len(df)}))
+        return
+    for t, r in rho.items():
+        print(f"temperature {t:g}: Spearman rho (soft vs hard AI) = {r:.4f}")
+    print(f"wrote {out} and {out.with_suffix('.csv')}")
+
+
 def _add_refine_parser(sub):
     r = sub.add_parser("refine", help="gradient refinement of study designs through the soft AI "
                                       "(continuous parameters; improved designs become new trials)")
@@ -402,6 +422,17 @@ def _add_refine_parser(sub):
     r.add_argument("--manifold")
     r.add_argument("--json", action="store_true")
     r.set_defaults(func=cmd_refine)
+    su = sub.add_parser("surrogate", help="soft vs hard AI over random designs of a study's space (Spearman rho, "
+                                          "scatter plot)")
+    su.add_argument("config", help="study YAML: its design space")
+    su.add_argument("--designs", type=int, default=60)
+    su.add_argument("--samples", type=int, default=20000, help="random actuator samples per design")
+    su.add_argument("--temperatures", type=float, nargs="+", default=[0.1, 0.25, 0.5])
+    su.add_argument("--seed", type=int, default=0)
+    su.add_argument("-o", "--output", default="results/soft_vs_hard.png", help="PNG (the CSV goes next to it)")
+    su.add_argument("--manifold")
+    su.add_argument("--json", action="store_true")
+    su.set_defaults(func=cmd_surrogate)
 
 
 # -- coupling fit ----------------------------------------------------------------------------

@@ -447,6 +447,19 @@ class DesignSpace:
             out[p.name] = v
         return out
 
+    def random_values(self, rng: np.random.Generator) -> dict:
+        """Uniform random values of every sampled parameter (a random design of the space; it may
+        still be invalid, e.g. a joint sweeping past its limit: :meth:`build` says)."""
+        out = {}
+        for p in self.sampled:
+            if p.kind == "float":
+                out[p.name] = float(rng.uniform(p.low, p.high))
+            elif p.kind == "int":
+                out[p.name] = int(rng.integers(int(p.low), int(p.high) + 1))
+            else:
+                out[p.name] = p.choices[int(rng.integers(len(p.choices)))]
+        return out
+
     def _k_fixed(self) -> int:
         p = self.by_name["n_actuators"]
         return int(p.fixed if p.is_fixed else p.low)

@@ -274,6 +274,62 @@ def refine_values(space: DesignSpace, values: Mapping, manifold, sampling, seed:
 
 
 # ---------------------------------------------------------------------------------------------
+# surrogate check: does the soft AI rank designs as the hard AI does?
+# ---------------------------------------------------------------------------------------------
+def soft_hard_table(space: DesignSpace, manifold, n_designs: int = 50, n_samples: int = 2000,
+                    temperatures: Sequence[float] = (0.1, 0.25, 0.5), seed: int = 0):
+    """Hard and soft AI (same latent points) of ``n_designs`` random valid designs of ``space``;
+    returns (DataFrame, {temperature: Spearman rho})."""
+    import pandas as pd
+    from scipy.stats import spearmanr
+
+    from .evaluate import poses_of
+    from .sampling import sample_actuators
+
+    rng = np.random.default_rng(seed)
+    rows, tries = [], 0
+    while len(rows) < n_designs:
+        tries += 1
+        if tries > 50 * n_designs:
+            raise RefineError(f"design space: fewer than {n_designs} valid designs in {tries} random draws")
+        try:
+            spec = space.build(space.random_values(rng)).spec
+        except (DesignError, SpecError):
+            continue
+        u = sample_actuators(spec.actuation, spec.sampling, seed=seed + len(rows), n=n_samples)
+        X = manifold.project(poses_of(HandModel.from_spec(spec), spec.actuation, u, spec.hand_length, manifold),
+                             fast=True)
+        row = {"design": len(rows), "n_actuators": spec.actuation.n_actuators, "hard": manifold.ai_latent(X)}
+        for t in temperatures:
+            row[f"soft_{t:g}"] = float(soft_ai(X, manifold.grid, manifold.confidence, t))
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    rho = {t: float(spearmanr(df["hard"], df[f"soft_{t:g}"]).statistic) for t in temperatures}
+    return df, rho
+
+
+def plot_soft_hard(df, rho, out, title: str = ""):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 5))
+    for t, r in rho.items():
+        ax.scatter(df["hard"], df[f"soft_{t:g}"], s=14, label=f"temperature {t:g}: Spearman rho {r:.3f}")
+    lim = max(df["hard"].max(), max(df[f"soft_{t:g}"].max() for t in rho)) * 1.05
+    ax.plot([0, lim], [0, lim], "k:", lw=0.8)
+    ax.set_xlabel("hard AI [%]")
+    ax.set_ylabel("soft AI [%]")
+    ax.set_title(title or f"{len(df)} random designs")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
 # studies
 # ---------------------------------------------------------------------------------------------
 def select_trials(study, which: str | Sequence[int]):

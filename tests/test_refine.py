@@ -6,12 +6,12 @@ import optuna
 import pytest
 import torch
 
-from handopt.design import DesignError, DesignSpace
+from handopt.design import DesignSpace
 from handopt.evaluate import poses_of, score_spec
 from handopt.kinematics import HandModel
 from handopt.metric import soft_ai
 from handopt.refine import (KINDS, RefineError, SoftObjective, normalised_samples, param_kind, refinable,
-                            refine_trials, refine_values)
+                            refine_trials, refine_values, soft_hard_table)
 from handopt.sampling import sample_actuators
 from handopt.spec import Sampling
 from handopt.study import front_ai_actuators, completed, load_config, open_study, run_study
@@ -104,32 +104,12 @@ def test_soft_ai_gradients_match_central_differences_for_every_parameter_kind(ma
 
 def test_soft_and_hard_ai_rank_random_designs_alike(manifold):
     """Spearman rho over 50 random valid designs of the example study's space (2 000 samples each)."""
-    from scipy.stats import spearmanr
-
     space = load_config("studies/robot_hand.yaml").space()
-    rng = np.random.default_rng(11)
-    hard, soft = [], []
-    while len(hard) < 50:
-        v = {}
-        for p in space.sampled:
-            if p.kind == "float":
-                v[p.name] = float(rng.uniform(p.low, p.high))
-            elif p.kind == "int":
-                v[p.name] = int(rng.integers(p.low, p.high + 1))
-            else:
-                v[p.name] = p.choices[rng.integers(len(p.choices))]
-        try:
-            spec = space.build(v).spec
-        except DesignError:
-            continue
-        u = sample_actuators(spec.actuation, spec.sampling, seed=len(hard), n=2000)
-        X = manifold.project(poses_of(HandModel.from_spec(spec), spec.actuation, u, spec.hand_length, manifold),
-                             fast=True)
-        hard.append(manifold.ai_latent(X))
-        soft.append(float(soft_ai(X, manifold.grid, manifold.confidence, 0.25)))
-    assert len(set(np.round(hard, 6))) > 30      # the designs really differ
-    rho = spearmanr(hard, soft).statistic
-    assert rho >= 0.9, rho
+    df, rho = soft_hard_table(space, manifold, n_designs=50, n_samples=2000, temperatures=(0.25,), seed=11)
+    assert len(df) == 50 and df["hard"].nunique() > 30      # the designs really differ
+    assert rho[0.25] >= 0.9, rho
+    # soft AI tracks hard AI in size too, not only in rank
+    assert np.corrcoef(df["hard"], df["soft_0.25"])[0, 1] > 0.9
 
 
 def test_refine_raises_hard_ai_within_bounds_and_keeps_the_structure(manifold):
@@ -193,3 +173,28 @@ def test_refined_designs_join_the_study_with_their_parent(manifold, tmp_path):
     # the refined designs are on the front now
     front = front_ai_actuators(completed(study))
     assert any("refined_from" in t.user_attrs for t in front)
+
+
+def test_cli_refine_and_surrogate(tmp_path, capsys):
+    from handopt.cli import main
+
+    cfg = tmp_path / "s.yaml"
+    cfg.write_text("name: rcli\nseed: 2\nn_trials: 2\nobjectives: [ai, actuators]\nsampler: {name: random}\n"
+                   "sampling: {scheme: random, n: 800}\nenqueue_template: true\ndesign: {actuators: [2, 2]}\n")
+    url = f"sqlite:///{tmp_path / 's.db'}"
+    assert main(["study", "run", str(cfg), "--storage", url]) == 0
+    capsys.readouterr()
+    assert main(["refine", str(cfg), "--storage", url, "--trials", "best", "--steps", "4", "--check-every", "2",
+                 "--soft-samples", "400", "-o", str(tmp_path / "r.csv")]) == 0
+    out = capsys.readouterr().out
+    import pandas as pd
+
+    df = pd.read_csv(tmp_path / "r.csv")
+    assert len(df) == 1 and df["ai_refined"][0] >= df["ai_start"][0]
+    assert f"{int(df['improved'].sum())} of 1 designs improved" in out
+    assert main(["refine", str(cfg), "--storage", url, "--trials", "x7"]) == 2
+    assert "--trials" in capsys.readouterr().err
+    assert main(["surrogate", str(cfg), "--designs", "6", "--samples", "300", "--temperatures", "0.25",
+                 "-o", str(tmp_path / "sh.png")]) == 0
+    assert "Spearman rho" in capsys.readouterr().out
+    assert (tmp_path / "sh.png").stat().st_size > 10000 and len(pd.read_csv(tmp_path / "sh.csv")) == 6
