@@ -163,6 +163,26 @@ def test_user_dataset_errors_name_the_field(tmp_path):
         load_user_dataset(tmp_path / "missing.csv")
 
 
+def test_manifold_fits_user_data_without_phase_and_needs_the_final_postures(tmp_path):
+    from handopt.manifold.frozen import ManifoldConfig, fit_manifold
+
+    df = generate(seed=3, grasps=GRASPS[:2])
+    out = df[["grasp", "subject", "trial", "sample", "is_final"]].copy()  # no 'phase' column
+    for n in JOINT_ORDER:
+        out[f"q_{n}"] = np.degrees(df[f"q_{n}"])
+    out["hand_length_mm"] = df.hand_length * 1000
+    out["hand_breadth_mm"] = df.hand_breadth * 1000
+    out.to_csv(tmp_path / "mine.csv", index=False)
+    cfg = ManifoldConfig(method="exact", max_iter=3)
+    fm, rep = fit_manifold(cfg, load_user_dataset(tmp_path / "mine.csv"))
+    assert (fm.extras["train_phase"] == -1).all() and len(fm.extras["train_phase"]) == (df.trial == 2).sum()
+    assert fm.extras["train_is_final"].sum() == df[df.trial == 2].is_final.sum() == 2 * 5
+    assert 0 < rep["ai_test"] <= 100
+    out.drop(columns="is_final").to_csv(tmp_path / "no_final.csv", index=False)
+    with pytest.raises(ValueError, match="is_final"):
+        fit_manifold(cfg, load_user_dataset(tmp_path / "no_final.csv"))
+
+
 def test_save_formats(tmp_path):
     df = generate(seed=5, grasps=GRASPS[:1])
     for ext in (".csv", ".npz"):

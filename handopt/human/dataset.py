@@ -18,7 +18,8 @@ reach and return.  Noisy joint angles are kept inside the joint ranges by clampi
 0.5 deg margin (generation only; user data is validated, never clamped).
 
 User data (``load_user_dataset``): a CSV or NPZ with columns ``grasp, subject, trial, sample``
-(``phase`` and ``is_final`` optional) and either
+(``phase`` optional; ``is_final``, true at the grasp posture of each trial, optional here but
+needed to fit a manifold, whose grid it sizes) and either
 * joint angles on this model: the 23 columns ``q_<joint>`` in DEGREES (names in
   ``JOINT_ORDER``) plus ``hand_length_mm`` and ``hand_breadth_mm``; or
 * fingertip poses: for each digit ``d`` in thumb..little the columns ``d_px, d_py, d_pz``

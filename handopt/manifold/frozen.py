@@ -164,6 +164,9 @@ def fit_manifold(config: ManifoldConfig, df: pd.DataFrame, callback=None, verbos
     from ..human.dataset import pose_matrix
 
     train, test = _split(df)
+    for what, part in (("training (trial 2)", train), ("test (trial 1)", test)):
+        if not part["is_final"].any():  # the grid is sized from these postures
+            raise ValueError(f"dataset: no {what} row has is_final true; mark the grasp posture of each trial")
     Ytr, Yte = pose_matrix(train), pose_matrix(test)
     t0 = time.perf_counter()
     gp = BCGPLVM(config.gamma_bc, 2, config.method, n_inducing=config.n_inducing, max_iter=config.max_iter,
@@ -199,7 +202,8 @@ def fit_manifold(config: ManifoldConfig, df: pd.DataFrame, callback=None, verbos
         for col in ("grasp", "subject", "sample"):
             extras[f"{name}_{col}"] = part[col].to_numpy(np.int64)
         extras[f"{name}_is_final"] = part["is_final"].to_numpy(bool)
-        extras[f"{name}_phase"] = part["phase"].map({"reach": 0, "hold": 1, "return": 2}).to_numpy(np.int64)
+        extras[f"{name}_phase"] = (part["phase"].map({"reach": 0, "hold": 1, "return": 2}).to_numpy(np.int64)
+                                   if "phase" in part else np.full(len(part), -1, np.int64))  # -1: not given
     fm = FrozenManifold(gp, grid, conf, meta, extras)
     report = {"fit_seconds": fit_s, "cell": (dx, dy), "grid_shape": grid.shape,
               "ai_train": fm.ai_latent(Xtr), "ai_test": fm.ai_latent(Xte)}
