@@ -232,6 +232,10 @@ def cmd_reproduce(args):
 
 
 # -- design studies --------------------------------------------------------------------------
+STORAGE_HELP = ("Optuna storage: FILE.journal (default: results/studies.journal), sqlite:///FILE, "
+                "or postgresql://USER:PASSWORD@HOST:PORT/DB to share one study between machines")
+
+
 def _study_storage(args):
     from .study import DEFAULT_STORAGE
 
@@ -240,6 +244,8 @@ def _study_storage(args):
 
 def cmd_study_run(args):
     import time
+
+    from optuna.trial import TrialState
 
     from .study import completed, front_ai_actuators, load_config, n_finished, run_study
 
@@ -253,13 +259,15 @@ def cmd_study_run(args):
     n_fail = sum(t.state.name == "FAIL" and "fail_reason" in t.user_attrs for t in study.get_trials(deepcopy=False))
     front = [{"number": t.number, "ai": round(t.user_attrs["ai"], 4), "n_actuators": t.user_attrs["n_actuators"],
               "n_joints": t.user_attrs["n_joints"]} for t in front_ai_actuators(trials)]
+    running = len(study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)))  # other processes' trials
     res = {"study": study.study_name, "storage": _study_storage(args), "finished": n_finished(study),
-           "complete": len(trials), "failed": n_fail, "seconds": round(wall, 1),
+           "running": running, "complete": len(trials), "failed": n_fail, "seconds": round(wall, 1),
            "cpu_seconds_main": round(time.process_time() - c0, 1), "front": front}
     if args.json:
         print(json.dumps(res))
         return
-    print(f"study {res['study']} ({res['storage']}): {res['finished']} finished trials, {res['complete']} designs, "
+    still = f", {running} still running elsewhere" if running else ""
+    print(f"study {res['study']} ({res['storage']}): {res['finished']} finished trials{still}, {res['complete']} designs, "
           f"{n_fail} invalid; this run {wall:.1f} s")
     for f in front:
         print(f"  front: {f['n_actuators']} actuators, {f['n_joints']} joints, AI {f['ai']:.3f} %  (trial {f['number']})")
@@ -313,7 +321,7 @@ def _add_export_args(e):
     e.add_argument("--trial", default="best", help="'best' (highest AI) or a trial number")
     e.add_argument("--max-actuators", type=int, help="with --trial best: among designs with at most K actuators")
     e.add_argument("-o", "--output", required=True, help="URDF file (the actuation YAML goes next to it)")
-    e.add_argument("--storage", help="Optuna storage URL (default: sqlite:///results/studies.db)")
+    e.add_argument("--storage", help=STORAGE_HELP)
     e.add_argument("--json", action="store_true")
     e.set_defaults(func=cmd_export_urdf)
 
@@ -328,7 +336,7 @@ def _add_study_parsers(sub):
     r.add_argument("--threads", type=int, default=1,
                    help="torch threads per worker (default 1: on a busy 2-core machine two threads per process "
                         "made a 20 000-sample trial 4-8x slower; try 2 with one worker on an idle machine)")
-    r.add_argument("--storage", help="Optuna storage URL (default: sqlite:///results/studies.db)")
+    r.add_argument("--storage", help=STORAGE_HELP)
     r.add_argument("--study", help="study name (default: the config's name)")
     r.add_argument("--manifold")
     r.add_argument("--json", action="store_true")
@@ -337,7 +345,7 @@ def _add_study_parsers(sub):
                                         "(PNG, and the fronts as CSV next to it)")
     pa.add_argument("names", nargs="+", metavar="STUDY")
     pa.add_argument("-o", "--output", default="results/pareto.png")
-    pa.add_argument("--storage", help="Optuna storage URL (default: sqlite:///results/studies.db)")
+    pa.add_argument("--storage", help=STORAGE_HELP)
     pa.add_argument("--no-refs", action="store_true", help="leave out the reference hands")
     pa.add_argument("--ref-samples", type=int, default=20000, help="random actuator samples per reference hand")
     pa.add_argument("--ref-seed", type=int, default=0)
@@ -346,7 +354,7 @@ def _add_study_parsers(sub):
     t = ssub.add_parser("table", help="the trials of studies as CSV")
     t.add_argument("names", nargs="+", metavar="STUDY")
     t.add_argument("-o", "--output", help="CSV file (default: stdout)")
-    t.add_argument("--storage", help="Optuna storage URL (default: sqlite:///results/studies.db)")
+    t.add_argument("--storage", help=STORAGE_HELP)
     t.set_defaults(func=cmd_study_table)
     _add_export_args(ssub.add_parser("export-urdf", help="a trial's design as URDF + actuation YAML"))
     _add_export_args(sub.add_parser("export-urdf", help="a study trial's design as URDF + actuation YAML"))
@@ -581,6 +589,10 @@ def main(argv=None) -> int:
         args.func(args)
     except (CLIError, SpecError, ArtifactError, ValueError) as e:
         print(f"handopt: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:  # e.g. an output path under a file or in a read-only folder, a full disk
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"handopt: error: {where}{e.strerror or e}", file=sys.stderr)
         return 2
     return 0
 

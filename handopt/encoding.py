@@ -26,6 +26,10 @@ def encode(frames: torch.Tensor, hand_length: float | torch.Tensor, position_sca
     frames = torch.as_tensor(frames)
     if frames.ndim != 4 or frames.shape[1:] != (N_DIGITS, 4, 4):
         raise ValueError(f"frames: expected shape (B, 5, 4, 4), got {tuple(frames.shape)}")
+    f = frames.detach()
+    if not bool(torch.isfinite(f.sum())) and not bool(torch.isfinite(f).all()):  # one cheap pass first
+        bad = int((~torch.isfinite(f)).flatten(1).any(1).nonzero()[0])
+        raise ValueError(f"frames: sample {bad} holds NaN or inf; fingertip frames must be finite")
     hl = torch.as_tensor(hand_length, dtype=frames.dtype)
     if not torch.all(hl > 0) or not torch.isfinite(hl).all():
         raise ValueError(f"hand_length: must be a positive finite length in metres, got {hand_length}")

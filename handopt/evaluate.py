@@ -39,13 +39,17 @@ def _pose_chunks(model: HandModel, actuation, u, hand_length: float, manifold: F
         if tk is not None and (q.ndim != 2 or q.shape[1] != model.n_joints):
             tk = None  # let the reference path raise its error
         if tk is not None:
-            Y = tk.encode(q, hand_length, manifold.position_scale)
+            Y = _finite(tk.encode(q, hand_length, manifold.position_scale), model)
         else:
-            Y = manifold.encode(model.tip_frames(q), hand_length)
-        # a NaN/inf anywhere makes the sum non-finite (one cheap pass; the full test only then)
-        if not bool(torch.isfinite(Y.sum())) and not torch.isfinite(Y).all():
-            raise SpecError(f"hand {model.name!r}: fingertip poses are not finite for some samples")
+            Y = manifold.encode(_finite(model.tip_frames(q), model), hand_length)
         yield Y
+
+
+def _finite(T: torch.Tensor, model: HandModel) -> torch.Tensor:
+    # a NaN/inf anywhere makes the sum non-finite (one cheap pass; the full test only then)
+    if not bool(torch.isfinite(T.sum())) and not torch.isfinite(T).all():
+        raise SpecError(f"hand {model.name!r}: fingertip poses are not finite for some samples")
+    return T
 
 
 def poses_of(model: HandModel, actuation, u, hand_length: float, manifold: FrozenManifold,

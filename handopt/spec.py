@@ -46,8 +46,11 @@ def load_yaml(path, label: str, error: type[Exception] = SpecError):
         raise error(f"{label} {p}: file not found")
     try:
         return yaml.safe_load(p.read_text())
-    except yaml.YAMLError as e:
-        raise error(f"{label} {p}: not valid YAML ({e})") from None
+    except yaml.YAMLError as e:  # one line: the problem and where it was found
+        mark = getattr(e, "problem_mark", None)
+        at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        what = getattr(e, "problem", None) or " ".join(str(e).split())
+        raise error(f"{label} {p}: not valid YAML{at} ({what})") from None
 
 
 def _vec3(value, field_name: str) -> tuple[float, float, float]:

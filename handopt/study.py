@@ -23,13 +23,22 @@ seeded with ``seed + trial.number`` so a rerun reproduces it.  Trial user attrib
 JSON, so export never re-runs the sampler).
 
 Storage: any Optuna storage URL; ``journal:///path`` (or a path ending in ``.log``/``.journal``)
-is a JournalFileStorage; the default is the embedded SQLite file ``results/studies.db``.
-``n_trials`` is the study's *total*: a rerun counts the finished trials (complete, pruned, or
-failed with a ``fail_reason``) and runs only the missing ones, so an interrupted study is
-topped up.  Trials left RUNNING by a dead process of this machine are marked FAILED (user
-attribute ``interrupted``) and not counted.  With one worker a study is reproducible: the same
-config and seed give the same trials.  ``workers > 1`` runs that many processes, each its own
-ask/tell loop on the shared storage with its own sampler seed (faster, no longer reproducible).
+is a JournalFileStorage, the default being ``results/studies.journal``: an append-only log
+file that many local processes share under a file lock, so ``--workers 8`` never meets
+SQLite's "database is locked".  ``sqlite:///FILE`` still works (one process at a time is what
+SQLite is good at); ``postgresql://user:pw@host/db`` (driver: the ``postgres`` extra) lets
+processes on several machines run one study.  ``n_trials`` is the study's *total*: every
+process, before it asks a trial, counts the study's finished trials (complete, pruned, or
+failed with a ``fail_reason``) and the running ones, and stops at the total; a trial asked in
+a race beyond it is told FAILED with the user attribute ``surplus`` and not counted.  So a rerun
+tops an interrupted study up, and processes on several machines share one budget exactly.
+Trials left RUNNING by a dead process of this machine are marked FAILED (user attribute
+``interrupted``) and not counted; on a database server each trial also sends a heartbeat, and a
+trial whose heartbeat stopped for ``STALE_AFTER_S`` seconds (its machine died) is failed by the
+next process that looks.  With one worker a study is reproducible: the same config and seed give
+the same trials.  ``workers > 1`` runs that many processes, each its own ask/tell loop on the
+shared storage with its own sampler seed (faster, no longer reproducible); a worker stops when
+the process that started it is gone.
 """
 from __future__ import annotations
 
@@ -38,6 +47,7 @@ import math
 import os
 import socket
 import time
+import warnings
 from pathlib import Path
 from typing import Any, Literal, Mapping, Sequence
 
@@ -47,7 +57,9 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from .design import DesignError, DesignSpace, spec_to_dict
 from .spec import Sampling, SpecError
 
-DEFAULT_STORAGE = "sqlite:///results/studies.db"
+DEFAULT_STORAGE = "results/studies.journal"
+HEARTBEAT_S = 20   # database servers: a running trial records a heartbeat this often
+STALE_AFTER_S = 120  # ... and is failed when it has none for this long
 DIRECTIONS = {"ai": "maximize", "actuators": "minimize", "joints": "minimize"}
 
 
@@ -150,8 +162,22 @@ def load_config(path_or_dict) -> StudyConfig:
 # ---------------------------------------------------------------------------------------------
 # storage and study
 # ---------------------------------------------------------------------------------------------
+def _storage_dir(url: str, path: str) -> None:
+    """Create the folder of a storage file; an unusable folder is a StudyError naming it."""
+    parent = Path(path).parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise StudyError(f"--storage {url!r}: cannot create the folder {parent} ({e.strerror})") from None
+    if not os.access(parent, os.W_OK):
+        raise StudyError(f"--storage {url!r}: the folder {parent} is not writable")
+
+
 def make_storage(url: str | None = None):
-    """An Optuna storage: an RDB URL, ``journal:///path``, a ``.log``/``.journal`` path or ``:memory:``."""
+    """An Optuna storage: an RDB URL, ``journal:///path``, a ``.log``/``.journal`` path or ``:memory:``.
+
+    RDB URLs of database servers (not SQLite) get a heartbeat (``HEARTBEAT_S``) so that trials of
+    a dead machine are failed after ``STALE_AFTER_S`` seconds."""
     import optuna
 
     url = url or DEFAULT_STORAGE
@@ -161,17 +187,48 @@ def make_storage(url: str | None = None):
         from optuna.storages.journal import JournalFileBackend, JournalStorage
 
         path = url[len("journal://"):] if url.startswith("journal://") else url
-        Path(path).parent.mkdir(parents=True, exist_ok=True)
-        return JournalStorage(JournalFileBackend(path))
+        if not path:
+            raise StudyError(f"--storage {url!r}: journal:// needs a file path (journal:///abs/path, or a path "
+                             "ending in .journal)")
+        _storage_dir(url, path)
+        if Path(path).is_dir():
+            raise StudyError(f"--storage {url!r}: {path} is a folder, expected a journal file")
+        try:
+            return JournalStorage(JournalFileBackend(path))
+        except OSError as e:
+            raise StudyError(f"--storage {url!r}: cannot open the journal file {path} ({e.strerror})") from None
+    kwargs: dict = {}
     if url.startswith("sqlite:///"):
         path = url[len("sqlite:///"):]
         if path and path != ":memory:":
-            Path(path).parent.mkdir(parents=True, exist_ok=True)
-        return optuna.storages.RDBStorage(url, engine_kwargs={"connect_args": {"timeout": 120}})
-    if "://" not in url:
-        raise StudyError(f"--storage {url!r}: expected an Optuna storage URL (sqlite:///FILE, postgresql://..., "
-                         "journal:///FILE)")
-    return optuna.storages.RDBStorage(url)
+            _storage_dir(url, path)
+        kwargs["engine_kwargs"] = {"connect_args": {"timeout": 120}}
+    elif "://" not in url:
+        raise StudyError(f"--storage {url!r}: expected an Optuna storage URL (FILE.journal, journal:///FILE, "
+                         "sqlite:///FILE, postgresql://user:password@host:port/db)")
+    else:
+        kwargs.update(heartbeat_interval=HEARTBEAT_S, grace_period=STALE_AFTER_S)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)  # the heartbeat arguments
+            return optuna.storages.RDBStorage(url, **kwargs)
+    except ImportError as e:
+        cause = f" ({e.__cause__})" if e.__cause__ else ""
+        raise StudyError(f"--storage {_redact(url)!r}: the database driver is missing{cause}; for postgresql:// "
+                         "install handopt[postgres]") from None
+    except Exception as e:  # noqa: BLE001 - sqlalchemy's errors (bad URL, no server, bad login) as one line
+        first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise StudyError(f"--storage {_redact(url)!r}: cannot open the storage ({type(e).__name__}: {first})") from None
+
+
+def _redact(url: str) -> str:
+    """The URL without its password (for messages)."""
+    head, sep, rest = url.partition("://")
+    if sep and "@" in rest:
+        cred, _, host = rest.rpartition("@")
+        if ":" in cred:
+            return f"{head}://{cred.split(':', 1)[0]}:***@{host}"
+    return url
 
 
 def _sampler(cfg: StudyConfig, seed: int):
@@ -196,10 +253,13 @@ def open_study(cfg: StudyConfig, storage=None, study_name: str | None = None, sa
     seed = cfg.seed if sampler_seed is None else sampler_seed
     study = optuna.create_study(study_name=name, storage=st, directions=cfg.directions, load_if_exists=True,
                                 sampler=_sampler(cfg, seed))
+    # trials first, then the attributes: a process that made trials had stored its config before
+    # them, so a study started at the same instant elsewhere is not mistaken for a foreign one
+    has_trials = bool(study.get_trials(deepcopy=False))
     stored = study.user_attrs.get("fingerprint")
     fp = json.loads(json.dumps(cfg.fingerprint()))
     if stored is None:
-        if study.trials:
+        if has_trials:
             raise StudyError(f"study {name!r} exists in the storage but was not made by handopt (no config stored)")
         study.set_user_attr("fingerprint", fp)
         study.set_user_attr("config", json.loads(cfg.model_dump_json()))
@@ -244,10 +304,56 @@ def _fail_interrupted(study) -> int:
         pid, h = t.user_attrs.get("pid"), t.user_attrs.get("host")
         if h != host or pid is None or _alive(int(pid)):
             continue
-        study._storage.set_trial_user_attr(t._trial_id, "interrupted", True)
-        study._storage.set_trial_state_values(t._trial_id, optuna.trial.TrialState.FAIL)
+        try:
+            study._storage.set_trial_user_attr(t._trial_id, "interrupted", True)
+            study._storage.set_trial_state_values(t._trial_id, optuna.trial.TrialState.FAIL)
+        except (optuna.exceptions.UpdateFinishedTrialError, RuntimeError):
+            continue  # another process marked it first
         n += 1
     return n
+
+
+def _reap(study) -> None:
+    """Fail the trials of dead processes: this host's by pid, a database server's by heartbeat."""
+    import optuna
+
+    _fail_interrupted(study)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        optuna.storages.fail_stale_trials(study)
+
+
+def _counts(trial) -> bool:
+    """Whether a trial uses up the budget: finished, running, or enqueued and waiting."""
+    import optuna
+
+    S = optuna.trial.TrialState
+    return _finished(trial) or trial.state in (S.RUNNING, S.WAITING)
+
+
+def budget_left(study, total: int) -> int:
+    """How many more trials may be asked: ``total`` minus the finished and running trials."""
+    import optuna
+
+    S = optuna.trial.TrialState
+    return total - sum(_finished(t) or t.state == S.RUNNING for t in study.get_trials(deepcopy=False))
+
+
+def _surplus(study, trial, total: int) -> bool:
+    """Whether a just-asked trial lies beyond the budget: ``total`` trials numbered before it are
+    finished, running or waiting (another process asked in the same instant)."""
+    return sum(t.number < trial.number and _counts(t) for t in study.get_trials(deepcopy=False)) >= total
+
+
+def _heartbeat(study, trial):
+    """The storage's heartbeat for a running trial (database servers; a no-op elsewhere)."""
+    from contextlib import nullcontext
+
+    try:
+        from optuna.storages._heartbeat import get_heartbeat_thread
+    except ImportError:  # pragma: no cover - a future Optuna without it: no heartbeat
+        return nullcontext()
+    return get_heartbeat_thread(trial._trial_id, study._storage)
 
 
 def _alive(pid: int) -> bool:
@@ -263,19 +369,35 @@ def _alive(pid: int) -> bool:
 # ---------------------------------------------------------------------------------------------
 # one trial
 # ---------------------------------------------------------------------------------------------
-def run_trial(study, cfg: StudyConfig, space: DesignSpace, manifold) -> dict:
-    """Ask one trial, build and score its design, tell the result; returns its summary."""
+def run_trial(study, cfg: StudyConfig, space: DesignSpace, manifold, total: int | None = None) -> dict:
+    """Ask one trial, build and score its design, tell the result; returns its summary.
+
+    With ``total``, a trial asked beyond the study's budget is told FAILED (``surplus``) at once
+    and the summary's state is ``SURPLUS``."""
+    import optuna
+
+    with warnings.catch_warnings():  # Optuna's note that heartbeats are meant for Study.optimize
+        warnings.filterwarnings("ignore", message="Heartbeat of storage")
+        trial = study.ask()
+    trial.set_user_attr("pid", os.getpid())
+    trial.set_user_attr("host", socket.gethostname())
+    if total is not None and _surplus(study, trial, total):
+        trial.set_user_attr("surplus", True)
+        study.tell(trial, state=optuna.trial.TrialState.FAIL)
+        return {"number": trial.number, "state": "SURPLUS"}
+    with _heartbeat(study, trial):
+        return _evaluate_trial(study, trial, cfg, space, manifold)
+
+
+def _evaluate_trial(study, trial, cfg: StudyConfig, space: DesignSpace, manifold) -> dict:
     import optuna
 
     from .evaluate import score_spec
 
-    trial = study.ask()
     if isinstance(study.sampler, optuna.samplers.NSGAIISampler):
         # An enqueued trial (all parameters fixed) never reaches NSGA-II's sample_relative, so it
         # would get no generation and never become a parent: assign it to the current generation.
         study.sampler.get_trial_generation(study, study._storage.get_trial(trial._trial_id))
-    trial.set_user_attr("pid", os.getpid())
-    trial.set_user_attr("host", socket.gethostname())
     seed = int(cfg.seed + trial.number)
     sampling = cfg.sampling.sampling()
     t0 = time.perf_counter()
@@ -381,31 +503,30 @@ def run_study(cfg: StudyConfig, n_trials: int | None = None, storage=None, study
         if threads:
             torch.set_num_threads(threads)
         study = open_study(cfg, study._storage, study_name, sampler_seed=_resume_seed(cfg.seed, done))
-        _loop(study, cfg, manifold, remaining, progress)
+        _loop(study, cfg, manifold, total, remaining, progress)
         return study
-    _run_parallel(cfg, url or DEFAULT_STORAGE, study.study_name, workers, remaining, done, progress,
+    _run_parallel(cfg, url or DEFAULT_STORAGE, study.study_name, workers, total, done, progress,
                   threads or max(1, torch.get_num_threads() // workers))
     return open_study(cfg, storage, study_name)
 
 
-def _loop(study, cfg: StudyConfig, manifold, n: int, progress: bool, tickets=None):
+def _loop(study, cfg: StudyConfig, manifold, total: int, expected: int, progress: bool, parent: int | None = None):
+    """Ask, score and tell trials until the study holds ``total`` finished (or running) trials;
+    ``parent``: also stop when the process of that pid is no longer this one's parent."""
     from tqdm import tqdm
 
     space = cfg.space()
-    bar = tqdm(total=n, desc=f"study {study.study_name}", disable=not progress or None, unit="trial")
+    bar = tqdm(total=expected, desc=f"study {study.study_name}", disable=not progress or None, unit="trial")
     best = -math.inf
-    failed = ran = 0
+    failed = 0
     try:
-        while True:
-            if tickets is not None:
-                with tickets.get_lock():
-                    if tickets.value <= 0:
-                        break
-                    tickets.value -= 1
-            elif ran >= n:
+        while parent is None or os.getppid() == parent:
+            _reap(study)
+            if budget_left(study, total) <= 0:
                 break
-            r = run_trial(study, cfg, space, manifold)
-            ran += 1
+            r = run_trial(study, cfg, space, manifold, total)
+            if r["state"] == "SURPLUS":
+                break
             if r["state"] == "COMPLETE":
                 best = max(best, r["ai"])
             else:
@@ -416,7 +537,8 @@ def _loop(study, cfg: StudyConfig, manifold, n: int, progress: bool, tickets=Non
         bar.close()
 
 
-def _worker(cfg_json: str, url: str, name: str, worker: int, done: int, tickets, threads: int, manifold_path):
+def _worker(cfg_json: str, url: str, name: str, worker: int, done: int, total: int, threads: int, manifold_path,
+            parent: int):
     import optuna
     import torch
 
@@ -427,10 +549,10 @@ def _worker(cfg_json: str, url: str, name: str, worker: int, done: int, tickets,
     cfg = StudyConfig.model_validate_json(cfg_json)
     manifold = load_default(manifold_path)
     study = open_study(cfg, url, name, sampler_seed=_resume_seed(cfg.seed, done, worker + 1))
-    _loop(study, cfg, manifold, 0, progress=False, tickets=tickets)
+    _loop(study, cfg, manifold, total, 0, progress=False, parent=parent)
 
 
-def _run_parallel(cfg, url, name, workers, remaining, done, progress, threads):
+def _run_parallel(cfg, url, name, workers, total, done, progress, threads):
     import multiprocessing as mp
 
     from tqdm import tqdm
@@ -438,20 +560,21 @@ def _run_parallel(cfg, url, name, workers, remaining, done, progress, threads):
     from .manifold.frozen import DEFAULT_PATH
 
     ctx = mp.get_context("spawn")
-    tickets = ctx.Value("i", remaining)
     mpath = os.environ.get("HANDOPT_MANIFOLD") or str(DEFAULT_PATH)
-    procs = [ctx.Process(target=_worker, args=(cfg.model_dump_json(), url, name, w, done, tickets, threads, mpath))
+    procs = [ctx.Process(target=_worker, args=(cfg.model_dump_json(), url, name, w, done, total, threads, mpath,
+                                               os.getpid()))
              for w in range(workers)]
     for p in procs:
         p.start()
     study = load_study(name, url)
+    remaining = total - done
     with tqdm(total=remaining, desc=f"study {name} ({workers} workers)", disable=not progress or None,
               unit="trial") as bar:
         while any(p.is_alive() for p in procs):
             time.sleep(1.0)
-            bar.n = min(remaining, n_finished(study) - done)
+            bar.n = max(0, min(remaining, n_finished(study) - done))
             bar.refresh()
-        bar.n = min(remaining, n_finished(study) - done)
+        bar.n = max(0, min(remaining, n_finished(study) - done))
     bad = [p.exitcode for p in procs if p.exitcode]
     if bad:
         raise StudyError(f"{len(bad)} worker process(es) failed (exit codes {bad})")

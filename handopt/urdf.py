@@ -158,6 +158,10 @@ def load_hand(path: str | Path, tips: Sequence[str], palm: str | None = None, ac
     if len(tips) != 5:
         raise SpecError(f"--tip: give exactly 5 tips (thumb, index, middle, ring, little), got {len(tips)}")
     text = p.read_text()
+    if "<robot" not in text and "<mujoco" not in text:
+        raise SpecError(f"hand {p}: neither URDF (<robot>) nor MJCF (<mujoco>)")
+    if "<robot" in text and "<joint" not in text:
+        raise SpecError(f"hand {p}: the URDF has no joint, so it is no hand (its five fingertips must move)")
     try:
         if p.suffix.lower() == ".urdf" or "<robot" in text[:2000]:
             chain = pk.build_chain_from_urdf(text)

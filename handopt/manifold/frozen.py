@@ -87,7 +87,8 @@ class FrozenManifold:
     def ai(self, Y, fast: bool = False) -> float:
         """AI (percent) of pose vectors Y (M, 60) (``fast``: see :meth:`project`)."""
         Y = torch.as_tensor(Y, dtype=torch.float64)
-        if Y.shape[0] == 0:
+        if Y.ndim == 0 or Y.shape[0] == 0:
+            check_poses(Y, "Y")  # no poses: still the shape (0, 60), or a clear error
             return 0.0
         return self.ai_latent(self.project(Y, fast=fast))
 
