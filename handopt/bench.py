@@ -15,6 +15,12 @@ evaluation
     of 1 000 000-sample evaluations, fast path against the reference path (pytorch-kinematics
     FK + dense projection; at 1e6 samples the reference is timed on a subset and scaled,
     as stated in the output).  The AI of both paths is compared.
+soft
+    Soft AI (:func:`handopt.metric.soft_ai`, temperature 0.25) forward + backward on 2 000,
+    20 000 and 200 000 latent points of a human-like design, each size in its own process (peak
+    memory), against a plain torch autograd implementation over every (point, cell) pair (same
+    formula, no neighbourhood cut, no chunking) where that fits in memory; values and gradients
+    of both are compared.
 fit
     Exact GP-LVM fit on a subset of the training poses: time to a stated NLL for handopt's
     ``BCGPLVM(method="exact")`` and GPy's ``BCGPLVM`` (RBF + bias kernel, Gaussian noise,
@@ -38,7 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
-PARTS = ("projection", "evaluation", "fit")
+PARTS = ("projection", "evaluation", "soft", "fit")
 
 
 def _rss_mib() -> float:
@@ -312,6 +318,64 @@ def bench_million(hand: str, quick: bool = False, reference: bool = True) -> dic
 
 
 # ---------------------------------------------------------------------------------------------
+# soft AI
+# ---------------------------------------------------------------------------------------------
+SOFT_SIZES = (2000, 20000, 200000)
+SOFT_NAIVE_MAX = 20000
+
+
+def _naive_soft_ai(X, grid, confidence, t: float):
+    """Soft AI over every (point, cell) pair with plain torch autograd (the reference)."""
+    import torch
+
+    o = torch.as_tensor(grid.origin, dtype=torch.float64)
+    c = torch.as_tensor(grid.cell, dtype=torch.float64)
+    U = (X - o) / c
+    ix = torch.arange(grid.shape[0], dtype=torch.float64)
+    iy = torch.arange(grid.shape[1], dtype=torch.float64)
+    fx = torch.sigmoid((U[:, :1] - ix) / t) - torch.sigmoid((U[:, :1] - ix - 1) / t)     # (M, nx)
+    fy = torch.sigmoid((U[:, 1:] - iy) / t) - torch.sigmoid((U[:, 1:] - iy - 1) / t)     # (M, ny)
+    phi = (fx[:, :, None] * fy[:, None, :]).reshape(X.shape[0], -1)
+    occ = -torch.expm1(torch.log1p(-phi).sum(0))
+    cc = torch.as_tensor(confidence, dtype=torch.float64)
+    return 100.0 * (cc * occ).sum() / cc.sum()
+
+
+def bench_soft(n: int, quick: bool = False) -> dict:
+    import torch
+
+    from .evaluate import score_spec
+    from .manifold.frozen import load_default
+    from .metric import soft_ai
+
+    fm = load_default()
+    X0 = torch.as_tensor(score_spec(_template_design(), fm, seed=0, n_samples=n).latent)
+    base = _rss_mib()
+    reps = 1 if quick else 3
+    best = math.inf
+    for _ in range(reps):
+        X = X0.clone().requires_grad_(True)
+        t = time.perf_counter()
+        v = soft_ai(X, fm.grid, fm.confidence, 0.25)
+        v.backward()
+        best = min(best, time.perf_counter() - t)
+    res = {"n_points": n, "seconds_forward_backward": best, "soft_ai": float(v.detach()),
+           "hard_ai": fm.ai_latent(X0), "rss_before_mib": base, "peak_rss_mib": _rss_mib(),
+           "n_cells": fm.grid.n_cells, "repeats": reps}
+    if n <= SOFT_NAIVE_MAX:
+        Xn = X0.clone().requires_grad_(True)
+        t = time.perf_counter()
+        vn = _naive_soft_ai(Xn, fm.grid, fm.confidence, 0.25)
+        vn.backward()
+        res.update({"naive_seconds_forward_backward": time.perf_counter() - t,
+                    "naive_peak_rss_mib": _rss_mib(), "value_abs_diff": abs(float(vn.detach()) - float(v.detach())),
+                    "grad_max_abs_diff": float((Xn.grad - X.grad).abs().max()),
+                    "grad_max_abs": float(X.grad.abs().max())})
+        res["speedup_vs_naive"] = res["naive_seconds_forward_backward"] / best
+    return res
+
+
+# ---------------------------------------------------------------------------------------------
 # part 3: fit
 # ---------------------------------------------------------------------------------------------
 def bench_fit(quick: bool = False) -> dict:
@@ -449,6 +513,11 @@ def run(quick: bool = False, parts=PARTS, out: str | Path | None = "results/benc
             say(f"evaluation: 1 000 000 samples, {hand} ...")
             ev[f"million_{hand}"] = _run_part(["part", "million", hand, *q])
         res["evaluation"] = ev
+    if "soft" in parts:
+        res["soft"] = {}
+        for n in SOFT_SIZES:
+            say(f"soft AI: {n} points ...")
+            res["soft"][str(n)] = _run_part(["part", "soft", str(n), *q])
     if "fit" in parts:
         say("fit ...")
         res["fit"] = _run_part(["part", "fit", *q])
@@ -521,6 +590,15 @@ def summary(res: dict) -> str:
                      f"({e['fast_samples_per_s']:,.0f} samples/s), peak RSS {e['peak_rss_mib']:.0f} MiB{r}")
         elif k.startswith("million_"):
             L.append(f"evaluation {k}: {e}")
+    for n, e in res.get("soft", {}).items():
+        if "seconds_forward_backward" in e:
+            r = (f"; all-pairs autograd {e['naive_seconds_forward_backward']:.3f} s (x{e['speedup_vs_naive']:.1f}), "
+                 f"peak {e['naive_peak_rss_mib']:.0f} MiB, |value diff| {e['value_abs_diff']:.1e}, max |grad diff| "
+                 f"{e['grad_max_abs_diff']:.1e}" if "speedup_vs_naive" in e else "")
+            L.append(f"soft AI, {int(n):,} points: forward+backward {e['seconds_forward_backward']:.3f} s, peak RSS "
+                     f"{e['peak_rss_mib']:.0f} MiB (before {e['rss_before_mib']:.0f}){r}")
+        else:
+            L.append(f"soft AI {n}: {e}")
     f = res.get("fit", {})
     if "handopt_seconds_to_target" in f:
         g = ""
@@ -550,7 +628,7 @@ def _main(argv) -> int:
     p = argparse.ArgumentParser(prog="python -m handopt.bench")
     sub = p.add_subparsers(dest="cmd", required=True)
     pp = sub.add_parser("part")
-    pp.add_argument("name", choices=["projection", "designs", "million", "fit"])
+    pp.add_argument("name", choices=["projection", "designs", "million", "soft", "fit"])
     pp.add_argument("hand", nargs="?")
     pp.add_argument("--quick", action="store_true")
     a = p.parse_args(argv)
@@ -561,6 +639,8 @@ def _main(argv) -> int:
         r = bench_designs(a.quick)
     elif a.name == "million":
         r = bench_million(a.hand or "design", a.quick)
+    elif a.name == "soft":
+        r = bench_soft(int(a.hand or 20000), a.quick)
     else:
         r = bench_fit(a.quick)
     print(json.dumps(r, default=float))

@@ -382,10 +382,15 @@ def cmd_refine(args):
     if args.output:
         Path(args.output).parent.mkdir(parents=True, exist_ok=True)
         df.to_csv(args.output, index=False)
+    if args.plot and rows:
+        from .refine import plot_refinements
+
+        Path(args.plot).parent.mkdir(parents=True, exist_ok=True)
+        plot_refinements(rows, args.plot, title=f"refinement of study {name} ({args.trials})")
     if args.json:
         print(df.to_json(orient="records"))
         return
-    print(df.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    print(df.drop(columns=["history"], errors="ignore").to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     up = int(df["improved"].sum()) if len(df) else 0
     print(f"{up} of {len(df)} designs improved" + ("" if args.no_add else "; improved designs added to the study "
                                                    f"{name!r} (user attribute refined_from)"))
@@ -427,6 +432,7 @@ def _add_refine_parser(sub):
     r.add_argument("--kinds", help="comma list of parameter kinds: lengths, axes, base, coupling, shape (default: all)")
     r.add_argument("--no-add", action="store_true", help="report only; do not add refined designs to the study")
     r.add_argument("-o", "--output", help="CSV of the per-design results")
+    r.add_argument("--plot", help="PNG: hard AI against step for each refined design")
     r.add_argument("--manifold")
     r.add_argument("--json", action="store_true")
     r.set_defaults(func=cmd_refine)
@@ -570,7 +576,7 @@ def build_parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="performance figures (projection, evaluation, fit, memory) vs references")
     b.add_argument("--json", action="store_true", help="print one JSON object with all figures and ratios")
     b.add_argument("--quick", action="store_true", help="shorter run (fewer repeats, smaller fit subset)")
-    b.add_argument("--parts", nargs="+", choices=["projection", "evaluation", "fit"], help="default: all")
+    b.add_argument("--parts", nargs="+", choices=["projection", "evaluation", "soft", "fit"], help="default: all")
     b.add_argument("-o", "--output", default="results/bench.json", help="JSON file ('' to skip writing)")
     b.set_defaults(func=cmd_bench)
     return p

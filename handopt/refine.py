@@ -329,6 +329,30 @@ def plot_soft_hard(df, rho, out, title: str = ""):
     return out
 
 
+def plot_refinements(rows: Sequence[Mapping], out, title: str = ""):
+    """Hard AI against refinement step, one line per refined design (rows of :func:`refine_trials`,
+    optionally with a ``study`` key)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(9, 4.8))
+    for r in rows:
+        h = json.loads(r["history"]) if isinstance(r["history"], str) else r["history"]
+        label = f"{r.get('study', '')} trial {r['trial']} ({r['n_actuators']} act.)".strip()
+        ax.plot([x["step"] for x in h], [x["hard"] for x in h], marker="o", ms=3, label=label)
+    ax.set_xlabel("gradient step")
+    ax.set_ylabel("hard AI [%] (study sampling)")
+    ax.set_title(title or "refinement of Pareto designs")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
 # ---------------------------------------------------------------------------------------------
 # studies
 # ---------------------------------------------------------------------------------------------
@@ -367,10 +391,14 @@ def refine_trials(study, cfg, manifold, which="pareto", add: bool = True, progre
             seed = int(t.user_attrs.get("sample_seed", cfg.seed + t.number))
             bar.set_postfix(trial=t.number)
             r = refine_values(space, t.params, manifold, sampling, seed, n, progress=lambda _: bar.update(1), **kw)
+            fid = {k: _fidelity(space, v, manifold, sampling, seed, n) for k, v in (("parent", t.params),
+                                                                                 ("refined", r.values))}
             row = {"trial": t.number, "n_actuators": t.user_attrs.get("n_actuators"),
                    "ai_parent": t.user_attrs.get("ai"), "ai_start": r.hard_start, "ai_refined": r.hard_best,
                    "soft_start": r.soft_start, "soft_end": r.soft_end, "improved": r.improved,
-                   "n_params": len(r.params), "seconds": round(r.seconds, 2), "new_trial": None}
+                   "n_params": len(r.params), "seconds": round(r.seconds, 2), "new_trial": None,
+                   "history": json.dumps(r.history),
+                   "recon_median_parent": fid["parent"], "recon_median_refined": fid["refined"]}
             if add and r.improved:
                 design = space.build(r.values, sampling, name=f"{study.study_name}-refined-{t.number}")
                 attrs = _design_attrs(design, r.hard_best, manifold, seed, r.n_samples, cfg.sampling.scheme)
@@ -402,3 +430,15 @@ def _design_attrs(design, ai: float, manifold, seed: int, n_samples: int, scheme
 def _objectives(cfg, ai: float, design) -> list[float]:
     obj = {"ai": float(ai), "actuators": design.n_actuators, "joints": design.n_joints}
     return [obj[o] for o in cfg.objectives]
+
+
+def _fidelity(space, values, manifold, sampling, seed: int, n, n_max: int = 4000) -> float:
+    """Median reconstruction error (:meth:`FrozenManifold.reconstruction_error`) of a design's
+    poses on the first ``n_max`` of its hard-AI samples."""
+    from .evaluate import poses_of
+    from .sampling import sample_actuators
+
+    spec = space.build(values, sampling).spec
+    u = sample_actuators(spec.actuation, spec.sampling, seed=seed, n=n)[:n_max]
+    Y = poses_of(HandModel.from_spec(spec), spec.actuation, u, spec.hand_length, manifold)
+    return float(manifold.reconstruction_error(Y).median())

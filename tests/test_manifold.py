@@ -71,3 +71,22 @@ def test_corrupted_artifact_gives_clear_error(tmp_path):
         FrozenManifold.load(trunc)
     with pytest.raises(ArtifactError, match="not found"):
         load_default(tmp_path / "nothing.npz")
+
+
+def test_reconstruction_error_is_small_for_human_poses_and_large_for_random_hands():
+    from handopt.evaluate import poses_of
+    from handopt.kinematics import HandModel
+    from handopt.random_hands import random_hand
+    from handopt.sampling import sample_actuators
+
+    fm = load_default()
+    e_train = fm.reconstruction_error(fm.gp.Y_train[:500])
+    spec = random_hand(3)
+    u = sample_actuators(spec.actuation, spec.sampling, seed=0, n=300)
+    e_rand = fm.reconstruction_error(poses_of(HandModel.from_spec(spec), spec.actuation, u, spec.hand_length, fm))
+    assert e_train.shape == (500,) and float(e_train.median()) < 1.0
+    assert float(e_rand.median()) > 3 * float(e_train.median())
+    # it is the distance to the posterior mean at the projection, nothing else
+    y = fm.gp.Y_train[:3]
+    ref = (fm.gp.predictive_mean(fm.project(y)) - y).norm(dim=1)
+    torch.testing.assert_close(fm.reconstruction_error(y, fast=False), ref)

@@ -157,6 +157,7 @@ def test_refined_designs_join_the_study_with_their_parent(manifold, tmp_path):
     study = open_study(cfg, url)
     for row in rows:
         assert row["ai_refined"] >= row["ai_start"] == pytest.approx(before[row["trial"]])
+        assert 0 < row["recon_median_parent"] < 20 and 0 < row["recon_median_refined"] < 20
         if row["improved"]:
             t = study.trials[row["new_trial"]]
             assert t.user_attrs["refined_from"] == row["trial"]
@@ -185,12 +186,13 @@ def test_cli_refine_and_surrogate(tmp_path, capsys):
     assert main(["study", "run", str(cfg), "--storage", url]) == 0
     capsys.readouterr()
     assert main(["refine", str(cfg), "--storage", url, "--trials", "best", "--steps", "4", "--check-every", "2",
-                 "--soft-samples", "400", "-o", str(tmp_path / "r.csv")]) == 0
+                 "--soft-samples", "400", "-o", str(tmp_path / "r.csv"), "--plot", str(tmp_path / "r.png")]) == 0
     out = capsys.readouterr().out
     import pandas as pd
 
     df = pd.read_csv(tmp_path / "r.csv")
     assert len(df) == 1 and df["ai_refined"][0] >= df["ai_start"][0]
+    assert (tmp_path / "r.png").stat().st_size > 10000
     assert f"{int(df['improved'].sum())} of 1 designs improved" in out
     assert main(["refine", str(cfg), "--storage", url, "--trials", "x7"]) == 2
     assert "--trials" in capsys.readouterr().err

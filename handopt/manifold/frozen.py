@@ -92,6 +92,15 @@ class FrozenManifold:
             return 0.0
         return self.ai_latent(self.project(Y, fast=fast))
 
+    def reconstruction_error(self, Y, fast: bool = True) -> torch.Tensor:
+        """Per pose (M,): the distance in the 60-D pose space between a pose and the GP's posterior
+        mean pose at its latent point, ``|y - f(g(y))|`` -- how well the human manifold explains
+        the pose.  Not part of the AI (the paper's index only counts latent cells); a diagnostic
+        that the poses an AI rests on are human-like, e.g. when an optimiser raises the AI."""
+        Y = check_poses(torch.as_tensor(Y, dtype=torch.float64), "Y")
+        X = self.project(Y, fast=fast)
+        return (self.gp.predictive_mean(X) - Y).norm(dim=1)
+
     def encode(self, frames, hand_length) -> torch.Tensor:
         return encode(frames, hand_length, self.position_scale)
 
