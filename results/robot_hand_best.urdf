@@ -1,16 +1,16 @@
 <?xml version="1.0"?>
-<robot name="robot_hand-139">
+<robot name="robot_hand-refined-139">
   <link name="palm">
     <visual>
-      <origin xyz="-0.018168704734605485 0.00779292413451133 -0.015202157303137698" rpy="0.0 2.2263292676526456 2.7364062683194175" />
+      <origin xyz="-0.0140289 0.010390203960269387 -0.0166544447053507" rpy="0.0 2.3326553815548565 2.504116296985786" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04987733292664586" />
+        <cylinder radius="0.008334" length="0.04825502676362667" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="-0.018168704734605485 0.00779292413451133 -0.015202157303137698" rpy="0.0 2.2263292676526456 2.7364062683194175" />
+      <origin xyz="-0.0140289 0.010390203960269387 -0.0166544447053507" rpy="0.0 2.3326553815548565 2.504116296985786" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04987733292664586" />
+        <cylinder radius="0.008334" length="0.04825502676362667" />
       </geometry>
     </collision>
     <visual>
@@ -74,15 +74,15 @@
   </link>
   <link name="thumb_l1">
     <visual>
-      <origin xyz="0.022614189481445446 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.020535465090288616 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04522837896289089" />
+        <cylinder radius="0.008334" length="0.04107093018057723" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.022614189481445446 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.020535465090288616 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04522837896289089" />
+        <cylinder radius="0.008334" length="0.04107093018057723" />
       </geometry>
     </collision>
     <inertial>
@@ -92,15 +92,15 @@
   </link>
   <link name="thumb_l2">
     <visual>
-      <origin xyz="0.017927225029791622 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013612199999999998 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.035854450059583244" />
+        <cylinder radius="0.008334" length="0.027224399999999996" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.017927225029791622 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013612199999999998 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.035854450059583244" />
+        <cylinder radius="0.008334" length="0.027224399999999996" />
       </geometry>
     </collision>
     <inertial>
@@ -110,15 +110,15 @@
   </link>
   <link name="thumb_l3">
     <visual>
-      <origin xyz="0.010411074462602655 0.0 0.003241" rpy="0.0 1.2690022224184068 0.0" />
+      <origin xyz="0.008229824999999998 0.0 0.003241" rpy="0.0 1.1956361927921197 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.02180775572734225" />
+        <cylinder radius="0.008334" length="0.01769000853935633" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.010411074462602655 0.0 0.003241" rpy="0.0 1.2690022224184068 0.0" />
+      <origin xyz="0.008229824999999998 0.0 0.003241" rpy="0.0 1.1956361927921197 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.02180775572734225" />
+        <cylinder radius="0.008334" length="0.01769000853935633" />
       </geometry>
     </collision>
     <inertial>
@@ -134,15 +134,15 @@
   </link>
   <link name="index_l1">
     <visual>
-      <origin xyz="0.02335582004303849 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.024663804647532175 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04671164008607698" />
+        <cylinder radius="0.008334" length="0.04932760929506435" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.02335582004303849 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.024663804647532175 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04671164008607698" />
+        <cylinder radius="0.008334" length="0.04932760929506435" />
       </geometry>
     </collision>
     <inertial>
@@ -152,15 +152,15 @@
   </link>
   <link name="index_l2">
     <visual>
-      <origin xyz="0.013598059271912452 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.01086921679641373 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.027196118543824904" />
+        <cylinder radius="0.008334" length="0.02173843359282746" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.013598059271912452 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.01086921679641373 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.027196118543824904" />
+        <cylinder radius="0.008334" length="0.02173843359282746" />
       </geometry>
     </collision>
     <inertial>
@@ -176,15 +176,15 @@
   </link>
   <link name="middle_l1">
     <visual>
-      <origin xyz="0.025272997461591416 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.02339638855544187 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.05054599492318283" />
+        <cylinder radius="0.008334" length="0.04679277711088374" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.025272997461591416 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.02339638855544187 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.05054599492318283" />
+        <cylinder radius="0.008334" length="0.04679277711088374" />
       </geometry>
     </collision>
     <inertial>
@@ -194,15 +194,15 @@
   </link>
   <link name="middle_l2">
     <visual>
-      <origin xyz="0.015607266418588226 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013351528372642951 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.031214532837176453" />
+        <cylinder radius="0.008334" length="0.026703056745285902" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.015607266418588226 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013351528372642951 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.031214532837176453" />
+        <cylinder radius="0.008334" length="0.026703056745285902" />
       </geometry>
     </collision>
     <inertial>
@@ -212,15 +212,15 @@
   </link>
   <link name="middle_l3">
     <visual>
-      <origin xyz="0.007511043512496566 0.0 0.003241" rpy="0.0 1.1634347427990923 0.0" />
+      <origin xyz="0.0073619271857941725 0.0 0.003241" rpy="0.0 1.1560900843483162 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01636091142285377" />
+        <cylinder radius="0.008334" length="0.016087517258910437" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.007511043512496566 0.0 0.003241" rpy="0.0 1.1634347427990923 0.0" />
+      <origin xyz="0.0073619271857941725 0.0 0.003241" rpy="0.0 1.1560900843483162 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01636091142285377" />
+        <cylinder radius="0.008334" length="0.016087517258910437" />
       </geometry>
     </collision>
     <inertial>
@@ -236,15 +236,15 @@
   </link>
   <link name="ring_l1">
     <visual>
-      <origin xyz="0.02288523364693692 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.02155961803514592 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04577046729387384" />
+        <cylinder radius="0.008334" length="0.04311923607029184" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.02288523364693692 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.02155961803514592 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04577046729387384" />
+        <cylinder radius="0.008334" length="0.04311923607029184" />
       </geometry>
     </collision>
     <inertial>
@@ -254,15 +254,15 @@
   </link>
   <link name="ring_l2">
     <visual>
-      <origin xyz="0.01400890578938246 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.015337393843432526 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.02801781157876492" />
+        <cylinder radius="0.008334" length="0.030674787686865053" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.01400890578938246 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.015337393843432526 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.02801781157876492" />
+        <cylinder radius="0.008334" length="0.030674787686865053" />
       </geometry>
     </collision>
     <inertial>
@@ -272,15 +272,15 @@
   </link>
   <link name="ring_l3">
     <visual>
-      <origin xyz="0.007216142179573255 0.0 0.003241" rpy="0.0 1.1486645071990167 0.0" />
+      <origin xyz="0.008769114632214003 0.0 0.003241" rpy="0.0 1.2167747856570448 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.015821098439212904" />
+        <cylinder radius="0.008334" length="0.018697748787799" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.007216142179573255 0.0 0.003241" rpy="0.0 1.1486645071990167 0.0" />
+      <origin xyz="0.008769114632214003 0.0 0.003241" rpy="0.0 1.2167747856570448 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.015821098439212904" />
+        <cylinder radius="0.008334" length="0.018697748787799" />
       </geometry>
     </collision>
     <inertial>
@@ -296,15 +296,15 @@
   </link>
   <link name="little_l1">
     <visual>
-      <origin xyz="0.019795603692229605 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.019776953328124368 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03959120738445921" />
+        <cylinder radius="0.008334" length="0.039553906656248736" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.019795603692229605 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.019776953328124368 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03959120738445921" />
+        <cylinder radius="0.008334" length="0.039553906656248736" />
       </geometry>
     </collision>
     <inertial>
@@ -314,15 +314,15 @@
   </link>
   <link name="little_l2">
     <visual>
-      <origin xyz="0.010740900763302292 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.011694379986116336 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.021481801526604585" />
+        <cylinder radius="0.008334" length="0.02338875997223267" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.010740900763302292 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.011694379986116336 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.021481801526604585" />
+        <cylinder radius="0.008334" length="0.02338875997223267" />
       </geometry>
     </collision>
     <inertial>
@@ -332,15 +332,15 @@
   </link>
   <link name="little_l3">
     <visual>
-      <origin xyz="0.006555440578191386 0.0 0.003241" rpy="0.0 1.1116399493346374 0.0" />
+      <origin xyz="0.006655959417944899 0.0 0.003241" rpy="0.0 1.117657620530107 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.014625714638840485" />
+        <cylinder radius="0.008334" length="0.01480619826604107" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.006555440578191386 0.0 0.003241" rpy="0.0 1.1116399493346374 0.0" />
+      <origin xyz="0.006655959417944899 0.0 0.003241" rpy="0.0 1.117657620530107 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.014625714638840485" />
+        <cylinder radius="0.008334" length="0.01480619826604107" />
       </geometry>
     </collision>
     <inertial>
@@ -362,15 +362,15 @@
   </link>
   <link name="index_l3">
     <visual>
-      <origin xyz="0.006812239869462009 0.0 0.003241" rpy="0.0 1.1267270327131642 0.0" />
+      <origin xyz="0.005957397015320013 0.0 0.003241" rpy="0.0 1.0725485101225638 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01508783523757968" />
+        <cylinder radius="0.008334" length="0.01356387263256977" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.006812239869462009 0.0 0.003241" rpy="0.0 1.1267270327131642 0.0" />
+      <origin xyz="0.005957397015320013 0.0 0.003241" rpy="0.0 1.0725485101225638 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01508783523757968" />
+        <cylinder radius="0.008334" length="0.01356387263256977" />
       </geometry>
     </collision>
     <inertial>
@@ -430,204 +430,204 @@
     <parent link="thumb_base" />
     <child link="thumb_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="-0.9962857431087992 0.05829534148025686 0.06337484705975964" />
-    <limit lower="0.04114895675241653" upper="1.1895006123970235" effort="1.0" velocity="1.0" />
+    <axis xyz="-0.6971262187729963 8.537333924220474e-17 0.7169484187159244" />
+    <limit lower="0.07699128638141589" upper="0.4110909400060627" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="thumb_j1" type="revolute">
     <parent link="thumb_l0" />
     <child link="thumb_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9996670717223851 0.025802048639432997" />
-    <limit lower="-0.06652181154597737" upper="1.4438715951632886" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.3152708051449913" offset="-0.12064383302460469" />
+    <axis xyz="0.0 0.9931992292534056 0.11642719188592109" />
+    <limit lower="-0.12476160319998131" upper="0.3068471406290638" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="1.2918563043885927" offset="-0.224223281894801" />
   </joint>
   <joint name="thumb_j2" type="revolute">
     <parent link="thumb_l1" />
     <child link="thumb_l2" />
-    <origin xyz="0.04522837896289089 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9998919226468713 -0.014701803479270434" />
-    <limit lower="0.030633777257873133" upper="1.5728878336283774" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.343015485535036" offset="-0.024629908874233754" />
+    <origin xyz="0.04107093018057723 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9990041548017733 0.04461724653981571" />
+    <limit lower="0.17453292519943295" upper="0.8670589550309881" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="2.0728127740281703" offset="0.014944403299172987" />
   </joint>
   <joint name="thumb_j3" type="revolute">
     <parent link="thumb_l2" />
     <child link="thumb_l3" />
-    <origin xyz="0.035854450059583244 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9997820612787531 -0.020876540546927162" />
-    <limit lower="-0.022902144525894907" upper="1.5082365331884153" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.3333360649485306" offset="-0.07776753259889924" />
+    <origin xyz="0.027224399999999996 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9939788045426041 -0.1095725153496788" />
+    <limit lower="0.16253722300171214" upper="1.2995429364725097" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="3.4031933320954506" offset="-0.09947900944097371" />
   </joint>
   <joint name="index_j0" type="revolute">
     <parent link="index_base" />
     <child link="index_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.12792816398244508" upper="0.2563163321634214" effort="1.0" velocity="1.0" />
+    <limit lower="-0.02640591809261354" upper="0.18150331485978605" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="index_j1" type="revolute">
     <parent link="index_l0" />
     <child link="index_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.999964728318279 0.00839893560819003" />
-    <limit lower="0.05913848604938436" upper="1.5647432364721672" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.91835085609457" offset="0.5604059169086045" />
+    <axis xyz="0.0 0.9827371103103477 -0.18500749179119066" />
+    <limit lower="0.17453292519943295" upper="1.0775434144233984" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.343291908689346" offset="0.28922153559259495" />
   </joint>
   <joint name="index_j2" type="revolute">
     <parent link="index_l1" />
     <child link="index_l2" />
-    <origin xyz="0.04671164008607698 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9993145891099781 0.037018265652996374" />
-    <limit lower="0.002780139347694416" upper="1.4604874347850698" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.7936972684288026" offset="0.48810086560300825" />
+    <origin xyz="0.04932760929506435 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.997802982577805 0.06625109779344517" />
+    <limit lower="0.06354594379316976" upper="1.4296388244626725" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="6.57062152204788" offset="0.23704923752192975" />
   </joint>
   <joint name="middle_j0" type="revolute">
     <parent link="middle_base" />
     <child link="middle_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.1822001344997774" upper="0.20033347740339458" effort="1.0" velocity="1.0" />
+    <limit lower="-0.07957608370979534" upper="0.11953012338759873" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="middle_j1" type="revolute">
     <parent link="middle_l0" />
     <child link="middle_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9993051888170651 0.0372711631598751" />
-    <limit lower="-0.017246303012337247" upper="1.3875505151798484" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="3.67234871519675" offset="0.6518561268265954" />
+    <axis xyz="0.0 0.9968162714681518 -0.07973280966033905" />
+    <limit lower="0.17453292519943295" upper="1.1574366866268957" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.936580208906642" offset="0.5673666451435069" />
   </joint>
   <joint name="middle_j2" type="revolute">
     <parent link="middle_l1" />
     <child link="middle_l2" />
-    <origin xyz="0.05054599492318283 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9999185077726327 -0.012766276424686765" />
-    <limit lower="-0.07529753160285954" upper="1.4995619523562744" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.116917925522756" offset="0.6748054681519312" />
+    <origin xyz="0.04679277711088374 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9998173980756344 -0.01910943498035764" />
+    <limit lower="0.08957571474206785" upper="1.2152385447934682" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="5.653579797744703" offset="0.5394654539874081" />
   </joint>
   <joint name="middle_j3" type="revolute">
     <parent link="middle_l2" />
     <child link="middle_l3" />
-    <origin xyz="0.031214532837176453 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.999923246789746 0.012389533060324616" />
-    <limit lower="0.00361343062960471" upper="1.47532420933825" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="3.8472718028270125" offset="0.7045868705618875" />
+    <origin xyz="0.026703056745285902 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9910155297661021 0.13374684954200655" />
+    <limit lower="-0.01078885716428063" upper="0.9837742451760558" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.995138608882442" offset="0.3867047109181792" />
   </joint>
   <joint name="ring_j0" type="revolute">
     <parent link="ring_base" />
     <child link="ring_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.1924486938107607" upper="0.18059229171740462" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="0.9751848567560399" offset="-0.014769881747664082" />
+    <limit lower="-0.11342214717679037" upper="0.10393487814028228" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="1.0916637330686083" offset="-0.026551822571175124" />
   </joint>
   <joint name="ring_j1" type="revolute">
     <parent link="ring_l0" />
     <child link="ring_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9999865447603875 0.0051875136801279335" />
-    <limit lower="0.008585559493393779" upper="1.578080129332857" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.102893238664576" offset="0.7561332594163068" />
+    <axis xyz="0.0 0.9990461015010222 -0.0436679181506202" />
+    <limit lower="0.17453292519943295" upper="1.2940694127394206" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="5.622810578639365" offset="0.6219741704895618" />
   </joint>
   <joint name="ring_j2" type="revolute">
     <parent link="ring_l1" />
     <child link="ring_l2" />
-    <origin xyz="0.04577046729387384 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.999866310692685 -0.01635116943216038" />
-    <limit lower="-0.05912403179582051" upper="1.592347386965514" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.3171929665081565" offset="0.7274691073634586" />
+    <origin xyz="0.04311923607029184 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.999997379074223 0.0022895075201198544" />
+    <limit lower="0.09379296133490872" upper="1.2201094008503008" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="5.656862515413431" offset="0.5439439263962513" />
   </joint>
   <joint name="ring_j3" type="revolute">
     <parent link="ring_l2" />
     <child link="ring_l3" />
-    <origin xyz="0.02801781157876492 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9999997915261554 -0.0006457148332491783" />
-    <limit lower="-0.013950559074628463" upper="1.5351680264487313" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.04962737213136" offset="0.7238920928016853" />
+    <origin xyz="0.030674787686865053 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9977629111099768 0.06685187516700324" />
+    <limit lower="0.02366122743045393" upper="0.9954232108988413" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.880621240467123" offset="0.4120419518176709" />
   </joint>
   <joint name="little_j0" type="revolute">
     <parent link="little_base" />
     <child link="little_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.11426737287106556" upper="0.26414850295417625" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="0.9892356228320862" offset="0.06597149066091162" />
+    <limit lower="-0.13108369508325027" upper="0.09117468724268737" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="1.1162805297035192" offset="-0.042254462207948346" />
   </joint>
   <joint name="little_j1" type="revolute">
     <parent link="little_l0" />
     <child link="little_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9998425419838572 0.017745175098000644" />
-    <limit lower="-0.003979962994493819" upper="1.686416222054129" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.418948119718434" offset="0.8011529787657433" />
+    <axis xyz="0.0 0.9989175060921126 -0.046516835906090695" />
+    <limit lower="0.17453292519943295" upper="1.5764605417859516" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="7.041104529206147" offset="0.7348364486249604" />
   </joint>
   <joint name="little_j2" type="revolute">
     <parent link="little_l1" />
     <child link="little_l2" />
-    <origin xyz="0.03959120738445921 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9988857256287507 0.04719435490738499" />
-    <limit lower="0.040256349402664274" upper="1.6171285820204164" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.122179551157703" offset="0.7913180180558298" />
+    <origin xyz="0.039553906656248736 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9993202470729504 0.036865211108270006" />
+    <limit lower="0.0785113030775757" upper="1.2466696890497662" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="5.867011395585363" offset="0.5453850930189997" />
   </joint>
   <joint name="little_j3" type="revolute">
     <parent link="little_l2" />
     <child link="little_l3" />
-    <origin xyz="0.021481801526604585 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.999999475952258 -0.001023765212021439" />
-    <limit lower="-0.0032184463518467195" upper="1.5743974719481761" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.124123656614399" offset="0.7481974385770106" />
+    <origin xyz="0.02338875997223267 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.999846582589284 -0.017516029359705306" />
+    <limit lower="-0.0204877935085645" upper="1.1983774168944916" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="6.1216836389577765" offset="0.46665181619002405" />
   </joint>
   <joint name="thumb_base" type="fixed">
     <parent link="palm" />
     <child link="thumb_base" />
-    <origin xyz="-0.03633740946921097 0.01558584826902266 -0.030404314606275396" rpy="-0.9131435062924875 0.2820743806760503 0.629537798273265" />
+    <origin xyz="-0.0280578 0.020780407920538774 -0.0333088894107014" rpy="-1.032261303110539 0.1197150719000056 0.2755634612755043" />
   </joint>
   <joint name="index_base" type="fixed">
     <parent link="palm" />
     <child link="index_base" />
-    <origin xyz="0.033798999999999996 0.0203561 -0.011111999999999999" rpy="0.0 0.0 0.08757143466214128" />
+    <origin xyz="0.033798999999999996 0.0203561 -0.011111999999999999" rpy="0.0 0.0 0.15525293174678778" />
   </joint>
   <joint name="index_f3" type="fixed">
     <parent link="index_l2" />
     <child link="index_l3" />
-    <origin xyz="0.027196118543824904 0.0 0.0" rpy="0.0 0.18601752253690118 0.0" />
+    <origin xyz="0.02173843359282746 0.0 0.0" rpy="0.0 0.2363855290400076 0.0" />
   </joint>
   <joint name="middle_base" type="fixed">
     <parent link="palm" />
     <child link="middle_base" />
-    <origin xyz="0.03361379999999999 0.0 -0.011111999999999999" rpy="0.0 0.0 -0.00022976460218854236" />
+    <origin xyz="0.03361379999999999 0.0 -0.011111999999999999" rpy="0.0 0.0 0.06818626897804275" />
   </joint>
   <joint name="ring_base" type="fixed">
     <parent link="palm" />
     <child link="ring_base" />
-    <origin xyz="0.02676139999999999 -0.0167066 -0.011111999999999999" rpy="0.0 0.0 -0.08686078258808892" />
+    <origin xyz="0.02676139999999999 -0.0167066 -0.011111999999999999" rpy="0.0 0.0 -0.03417641828502411" />
   </joint>
   <joint name="little_base" type="fixed">
     <parent link="palm" />
     <child link="little_base" />
-    <origin xyz="0.019168199999999993 -0.0326022 -0.011111999999999999" rpy="0.0 0.0 -0.23239808546431973" />
+    <origin xyz="0.019168199999999993 -0.0326022 -0.011111999999999999" rpy="0.0 0.0 -0.24360896694123138" />
   </joint>
   <joint name="thumb_tip_joint" type="fixed">
     <parent link="thumb_l3" />
     <child link="thumb_tip" />
-    <origin xyz="0.02082214892520531 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.016459649999999996 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="index_tip_joint" type="fixed">
     <parent link="index_l3" />
     <child link="index_tip" />
-    <origin xyz="0.013624479738924018 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.011914794030640026 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="middle_tip_joint" type="fixed">
     <parent link="middle_l3" />
     <child link="middle_tip" />
-    <origin xyz="0.015022087024993133 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.014723854371588345 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="ring_tip_joint" type="fixed">
     <parent link="ring_l3" />
     <child link="ring_tip" />
-    <origin xyz="0.01443228435914651 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.017538229264428006 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="little_tip_joint" type="fixed">
     <parent link="little_l3" />
     <child link="little_tip" />
-    <origin xyz="0.013110881156382773 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.013311918835889797 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
 </robot>

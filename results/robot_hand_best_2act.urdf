@@ -1,16 +1,16 @@
 <?xml version="1.0"?>
-<robot name="robot_hand-155">
+<robot name="robot_hand-refined-155">
   <link name="palm">
     <visual>
-      <origin xyz="-0.018351979385644732 0.008131466449212194 -0.01473759826397544" rpy="0.0 2.204114152001479 2.7245050290513038" />
+      <origin xyz="-0.0140289 0.009864536074298276 -0.01588007821717638" rpy="0.0 2.317768858243782 2.5287502351604445" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04980412418971444" />
+        <cylinder radius="0.008334" length="0.04674595132649551" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="-0.018351979385644732 0.008131466449212194 -0.01473759826397544" rpy="0.0 2.204114152001479 2.7245050290513038" />
+      <origin xyz="-0.0140289 0.009864536074298276 -0.01588007821717638" rpy="0.0 2.317768858243782 2.5287502351604445" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04980412418971444" />
+        <cylinder radius="0.008334" length="0.04674595132649551" />
       </geometry>
     </collision>
     <visual>
@@ -74,15 +74,15 @@
   </link>
   <link name="thumb_l1">
     <visual>
-      <origin xyz="0.02369258832146395 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.020803337753961166 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.0473851766429279" />
+        <cylinder radius="0.008334" length="0.04160667550792233" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.02369258832146395 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.020803337753961166 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.0473851766429279" />
+        <cylinder radius="0.008334" length="0.04160667550792233" />
       </geometry>
     </collision>
     <inertial>
@@ -92,15 +92,15 @@
   </link>
   <link name="thumb_l2">
     <visual>
-      <origin xyz="0.01754740042233545 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013612199999999998 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.0350948008446709" />
+        <cylinder radius="0.008334" length="0.027224399999999996" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.01754740042233545 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013612199999999998 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.0350948008446709" />
+        <cylinder radius="0.008334" length="0.027224399999999996" />
       </geometry>
     </collision>
     <inertial>
@@ -110,15 +110,15 @@
   </link>
   <link name="thumb_l3">
     <visual>
-      <origin xyz="0.011179456059029935 0.0 0.003241" rpy="0.0 1.2886249042651114 0.0" />
+      <origin xyz="0.008689141412288657 0.0 0.003241" rpy="0.0 1.2137852590022127 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.023279546282157743" />
+        <cylinder radius="0.008334" length="0.018547804126931005" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.011179456059029935 0.0 0.003241" rpy="0.0 1.2886249042651114 0.0" />
+      <origin xyz="0.008689141412288657 0.0 0.003241" rpy="0.0 1.2137852590022127 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.023279546282157743" />
+        <cylinder radius="0.008334" length="0.018547804126931005" />
       </geometry>
     </collision>
     <inertial>
@@ -134,15 +134,15 @@
   </link>
   <link name="index_l1">
     <visual>
-      <origin xyz="0.022452050706355232 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.02401861726728487 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.044904101412710465" />
+        <cylinder radius="0.008334" length="0.04803723453456974" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.022452050706355232 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.02401861726728487 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.044904101412710465" />
+        <cylinder radius="0.008334" length="0.04803723453456974" />
       </geometry>
     </collision>
     <inertial>
@@ -152,15 +152,15 @@
   </link>
   <link name="index_l2">
     <visual>
-      <origin xyz="0.013093848167848044 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.009931349999999999 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.02618769633569609" />
+        <cylinder radius="0.008334" length="0.019862699999999997" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.013093848167848044 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.009931349999999999 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.02618769633569609" />
+        <cylinder radius="0.008334" length="0.019862699999999997" />
       </geometry>
     </collision>
     <inertial>
@@ -170,15 +170,15 @@
   </link>
   <link name="index_l3">
     <visual>
-      <origin xyz="0.006718650933180154 0.0 0.003241" rpy="0.0 1.1213369160407416 0.0" />
+      <origin xyz="0.007034035339198958 0.0 0.003241" rpy="0.0 1.1390307463254836 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.014919028301055341" />
+        <cylinder radius="0.008334" length="0.015489575094637012" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.006718650933180154 0.0 0.003241" rpy="0.0 1.1213369160407416 0.0" />
+      <origin xyz="0.007034035339198958 0.0 0.003241" rpy="0.0 1.1390307463254836 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.014919028301055341" />
+        <cylinder radius="0.008334" length="0.015489575094637012" />
       </geometry>
     </collision>
     <inertial>
@@ -194,15 +194,15 @@
   </link>
   <link name="middle_l1">
     <visual>
-      <origin xyz="0.025026186108562064 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.02347246019322316 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.05005237221712413" />
+        <cylinder radius="0.008334" length="0.04694492038644632" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.025026186108562064 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.02347246019322316 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.05005237221712413" />
+        <cylinder radius="0.008334" length="0.04694492038644632" />
       </geometry>
     </collision>
     <inertial>
@@ -212,15 +212,15 @@
   </link>
   <link name="middle_l2">
     <visual>
-      <origin xyz="0.015981912265957823 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013404208934402697 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.031963824531915645" />
+        <cylinder radius="0.008334" length="0.026808417868805393" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.015981912265957823 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013404208934402697 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.031963824531915645" />
+        <cylinder radius="0.008334" length="0.026808417868805393" />
       </geometry>
     </collision>
     <inertial>
@@ -230,15 +230,15 @@
   </link>
   <link name="middle_l3">
     <visual>
-      <origin xyz="0.007589545550787047 0.0 0.003241" rpy="0.0 1.167203456050634 0.0" />
+      <origin xyz="0.008056996037562408 0.0 0.003241" rpy="0.0 1.1883439653655683 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.016505184963213404" />
+        <cylinder radius="0.008334" length="0.017368853289644236" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.007589545550787047 0.0 0.003241" rpy="0.0 1.167203456050634 0.0" />
+      <origin xyz="0.008056996037562408 0.0 0.003241" rpy="0.0 1.1883439653655683 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.016505184963213404" />
+        <cylinder radius="0.008334" length="0.017368853289644236" />
       </geometry>
     </collision>
     <inertial>
@@ -254,15 +254,15 @@
   </link>
   <link name="ring_l1">
     <visual>
-      <origin xyz="0.022074414253263692 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.021204668698562714 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.044148828506527384" />
+        <cylinder radius="0.008334" length="0.04240933739712543" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.022074414253263692 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.021204668698562714 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.044148828506527384" />
+        <cylinder radius="0.008334" length="0.04240933739712543" />
       </geometry>
     </collision>
     <inertial>
@@ -272,15 +272,15 @@
   </link>
   <link name="ring_l2">
     <visual>
-      <origin xyz="0.016444002409827962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.01625044101542306 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.032888004819655925" />
+        <cylinder radius="0.008334" length="0.03250088203084612" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.016444002409827962 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.01625044101542306 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.032888004819655925" />
+        <cylinder radius="0.008334" length="0.03250088203084612" />
       </geometry>
     </collision>
     <inertial>
@@ -290,15 +290,15 @@
   </link>
   <link name="ring_l3">
     <visual>
-      <origin xyz="0.007680370614055571 0.0 0.003241" rpy="0.0 1.1714823125028282 0.0" />
+      <origin xyz="0.00870032957073075 0.0 0.003241" rpy="0.0 1.2142063946243684 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01667239320184698" />
+        <cylinder radius="0.008334" length="0.01856877116443971" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.007680370614055571 0.0 0.003241" rpy="0.0 1.1714823125028282 0.0" />
+      <origin xyz="0.00870032957073075 0.0 0.003241" rpy="0.0 1.2142063946243684 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01667239320184698" />
+        <cylinder radius="0.008334" length="0.01856877116443971" />
       </geometry>
     </collision>
     <inertial>
@@ -314,15 +314,15 @@
   </link>
   <link name="little_l1">
     <visual>
-      <origin xyz="0.019240241705676772 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.020606122890074224 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.038480483411353544" />
+        <cylinder radius="0.008334" length="0.04121224578014845" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.019240241705676772 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.020606122890074224 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.038480483411353544" />
+        <cylinder radius="0.008334" length="0.04121224578014845" />
       </geometry>
     </collision>
     <inertial>
@@ -332,15 +332,15 @@
   </link>
   <link name="little_l2">
     <visual>
-      <origin xyz="0.010743705604584769 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.011392197626527448 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.021487411209169537" />
+        <cylinder radius="0.008334" length="0.022784395253054895" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.010743705604584769 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.011392197626527448 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.021487411209169537" />
+        <cylinder radius="0.008334" length="0.022784395253054895" />
       </geometry>
     </collision>
     <inertial>
@@ -350,15 +350,15 @@
   </link>
   <link name="little_l3">
     <visual>
-      <origin xyz="0.006319931828758538 0.0 0.003241" rpy="0.0 1.096943822847733 0.0" />
+      <origin xyz="0.006245530311058441 0.0 0.003241" rpy="0.0 1.0921187806317998 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.014205015919759504" />
+        <cylinder radius="0.008334" length="0.014072772273628213" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.006319931828758538 0.0 0.003241" rpy="0.0 1.096943822847733 0.0" />
+      <origin xyz="0.006245530311058441 0.0 0.003241" rpy="0.0 1.0921187806317998 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.014205015919759504" />
+        <cylinder radius="0.008334" length="0.014072772273628213" />
       </geometry>
     </collision>
     <inertial>
@@ -430,208 +430,208 @@
     <parent link="thumb_base" />
     <child link="thumb_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="-0.9888692824117289 0.14877855893007413 0.0015756602435152115" />
-    <limit lower="0.10396465352379097" upper="1.402664787821552" effort="1.0" velocity="1.0" />
+    <axis xyz="-0.9093162797665661 1.1135912714287045e-16 0.41610563965355263" />
+    <limit lower="0.006277255106854956" upper="0.6805741907695613" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="thumb_j1" type="revolute">
     <parent link="thumb_l0" />
     <child link="thumb_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9995100727302758 -0.03129879407770867" />
-    <limit lower="-0.007816734809522155" upper="1.590196104517262" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.230470989510499" offset="-0.13574222490505744" />
+    <axis xyz="0.0 0.9999796199333643 0.0063843337886078915" />
+    <limit lower="-0.10355513894606154" upper="0.515867195435947" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="0.9186195303901739" offset="-0.10932154808445996" />
   </joint>
   <joint name="thumb_j2" type="revolute">
     <parent link="thumb_l1" />
     <child link="thumb_l2" />
-    <origin xyz="0.0473851766429279 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9999053201755991 0.013760475447193748" />
-    <limit lower="0.03091841387278447" upper="1.5086576975847803" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.1378602686531991" offset="-0.08737883471623309" />
+    <origin xyz="0.04160667550792233 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9969233032555825 0.07838320882674926" />
+    <limit lower="0.10858805034126456" upper="0.9559286047726485" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="1.2566282146879528" offset="0.10069987446319659" />
   </joint>
   <joint name="thumb_j3" type="revolute">
     <parent link="thumb_l2" />
     <child link="thumb_l3" />
-    <origin xyz="0.0350948008446709 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9997814720828679 -0.020904738214421077" />
-    <limit lower="-0.021968637114008507" upper="1.5652996393174439" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.2221976686633111" offset="-0.14903399427417474" />
+    <origin xyz="0.027224399999999996 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.99345406631749 -0.11423229892304627" />
+    <limit lower="0.135223525109903" upper="1.457658156346485" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="1.961205162436159" offset="0.1229125399884103" />
   </joint>
   <joint name="index_j0" type="revolute">
     <parent link="index_base" />
     <child link="index_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.1693763221661984" upper="0.230612869326287" effort="1.0" velocity="1.0" />
+    <limit lower="-0.07733115303875811" upper="0.13755485816965174" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="index_j1" type="revolute">
     <parent link="index_l0" />
     <child link="index_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9994952701144992 0.03176798732598998" />
-    <limit lower="-0.010521195184621739" upper="1.3786001754371178" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.4728972686449127" offset="0.5777053714394895" />
+    <axis xyz="0.0 0.9874371299385254 -0.15801238691560793" />
+    <limit lower="-0.14983107034077014" upper="1.204262798604843" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="6.301451924817612" offset="0.33746747282367745" />
   </joint>
   <joint name="index_j2" type="revolute">
     <parent link="index_l1" />
     <child link="index_l2" />
-    <origin xyz="0.044904101412710465 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9998212421571046 0.018907240185297353" />
-    <limit lower="0.01350856745563615" upper="1.6463106991146563" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="4.0821156330912896" offset="0.7049223000457814" />
+    <origin xyz="0.04803723453456974 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9969309504195065 0.07828588695071052" />
+    <limit lower="-0.17948197604906052" upper="1.4284236784028186" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="7.482598077975545" offset="0.3991559610463837" />
   </joint>
   <joint name="index_j3" type="revolute">
     <parent link="index_l2" />
     <child link="index_l3" />
-    <origin xyz="0.02618769633569609 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9999777324183858 -0.0066734299564162585" />
-    <limit lower="-0.037493066881952405" upper="1.5122071264878003" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.193270218769719" offset="-0.1615509917366045" />
+    <origin xyz="0.019862699999999997 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9998197151509165 -0.018987817029355408" />
+    <limit lower="-0.2575311361301825" upper="1.090784810082349" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="1.999587829785096" offset="-0.27008305904630603" />
   </joint>
   <joint name="middle_j0" type="revolute">
     <parent link="middle_base" />
     <child link="middle_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.1855913977126506" upper="0.20410832187372235" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="0.9742756251294711" offset="-0.020572175552046962" />
+    <limit lower="-0.09611108832210181" upper="0.14454653467710693" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="1.1199315471764424" offset="-0.009505490454467205" />
   </joint>
   <joint name="middle_j1" type="revolute">
     <parent link="middle_l0" />
     <child link="middle_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9992936665544719 0.03757882361277158" />
-    <limit lower="-0.04027838098662673" upper="1.3492222853731375" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.473845533613297" offset="0.5481087992702685" />
+    <axis xyz="0.0 0.9988297103612642 -0.04836537707527075" />
+    <limit lower="0.08892479502973691" upper="1.2176047839977444" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.252459118305953" offset="0.495103514937275" />
   </joint>
   <joint name="middle_j2" type="revolute">
     <parent link="middle_l1" />
     <child link="middle_l2" />
-    <origin xyz="0.05005237221712413 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9993768143097594 0.03529848467111086" />
-    <limit lower="-0.01319560356024312" upper="1.5223545492963815" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.838979116228127" offset="0.6370365600193197" />
+    <origin xyz="0.04694492038644632 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9995223134534774 -0.030905418758020414" />
+    <limit lower="0.049771720182529074" upper="1.2909689547222873" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.776072753921463" offset="0.49644208627903075" />
   </joint>
   <joint name="middle_j3" type="revolute">
     <parent link="middle_l2" />
     <child link="middle_l3" />
-    <origin xyz="0.031963824531915645 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9996069272385698 0.028035531324816884" />
-    <limit lower="0.020029280516245866" upper="1.6065230143200266" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.9663415100894945" offset="0.69183361795033" />
+    <origin xyz="0.026808417868805393 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9907399836941849 0.13577291596502675" />
+    <limit lower="-0.08334376561324684" upper="1.165755265688809" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.812844792817163" offset="0.36617022465064536" />
   </joint>
   <joint name="ring_j0" type="revolute">
     <parent link="ring_base" />
     <child link="ring_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.1961519412752444" upper="0.17122190691377268" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="0.9184594384118975" offset="-0.0405866595382052" />
+    <limit lower="-0.13429872720607203" upper="0.12286779468289996" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="1.196757855212622" offset="-0.04175206235428884" />
   </joint>
   <joint name="ring_j1" type="revolute">
     <parent link="ring_l0" />
     <child link="ring_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9996127231134752 0.027828111500116395" />
-    <limit lower="0.012246959376627765" upper="1.4715802983919175" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.64843193279813" offset="0.6302049418276898" />
+    <axis xyz="0.0 0.9999304425397174 -0.011794493729066003" />
+    <limit lower="0.17453292519943295" upper="1.2945310653829973" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.212057005876108" offset="0.5775873031675697" />
   </joint>
   <joint name="ring_j2" type="revolute">
     <parent link="ring_l1" />
     <child link="ring_l2" />
-    <origin xyz="0.044148828506527384 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9999791630801901 -0.006455494205919317" />
-    <limit lower="-0.0042139902914978536" upper="1.5502062930574487" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.886155717230548" offset="0.6540087724581574" />
+    <origin xyz="0.04240933739712543 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9997432217348166 -0.022660330873343258" />
+    <limit lower="0.06061458536983614" upper="1.2915876493410092" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.728493246483591" offset="0.503605573295151" />
   </joint>
   <joint name="ring_j3" type="revolute">
     <parent link="ring_l2" />
     <child link="ring_l3" />
-    <origin xyz="0.032888004819655925 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9991023459576711 0.042361566329376765" />
-    <limit lower="0.040282498758073285" upper="1.511629694961553" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.678467387364696" offset="0.6633277760382102" />
+    <origin xyz="0.03250088203084612 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9953960278344792 0.0958475235535108" />
+    <limit lower="-0.033841938194017936" upper="1.1093768761591094" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.320117433071819" offset="0.37756887720702387" />
   </joint>
   <joint name="little_j0" type="revolute">
     <parent link="little_base" />
     <child link="little_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.15147326509178483" upper="0.20276239843855792" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="0.8856130892151813" offset="-0.0014713771782720597" />
+    <limit lower="-0.12411793010885402" upper="0.010198162618948375" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="0.6250574058891822" offset="-0.07578152019602853" />
   </joint>
   <joint name="little_j1" type="revolute">
     <parent link="little_l0" />
     <child link="little_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9996520313651295 -0.026378327990420485" />
-    <limit lower="0.012353058878081243" upper="1.5536485491164684" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.8533428478087854" offset="0.6650180984853585" />
+    <axis xyz="0.0 0.9950046718034363 -0.09982836815923603" />
+    <limit lower="0.17453292519943295" upper="1.5875875581112515" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="6.5758335080330115" offset="0.6830497125665274" />
   </joint>
   <joint name="little_j2" type="revolute">
     <parent link="little_l1" />
     <child link="little_l2" />
-    <origin xyz="0.038480483411353544 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.999989227977589 0.004641543793344171" />
-    <limit lower="-0.04365054155756497" upper="1.4955769680688835" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.848172756576513" offset="0.6081388070115263" />
+    <origin xyz="0.04121224578014845 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9956934863576515 0.09270642493886366" />
+    <limit lower="0.01516127709257766" upper="1.2655462236917316" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.818828966890974" offset="0.4651380304375823" />
   </joint>
   <joint name="little_j3" type="revolute">
     <parent link="little_l2" />
     <child link="little_l3" />
-    <origin xyz="0.021487411209169537 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9999256782983831 0.012191713559569214" />
-    <limit lower="-0.008078234573958223" upper="1.50950953992866" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.794071956894688" offset="0.6345477195187754" />
+    <origin xyz="0.022784395253054895 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9937796608093244 -0.11136420323292463" />
+    <limit lower="-0.032751019461724276" upper="1.2450402462950763" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.946367837399704" offset="0.4270884617969813" />
   </joint>
   <joint name="thumb_base" type="fixed">
     <parent link="palm" />
     <child link="thumb_base" />
-    <origin xyz="-0.036703958771289465 0.016262932898424388 -0.02947519652795088" rpy="-0.930575004453926 0.37183786778416333 0.6452817670944011" />
+    <origin xyz="-0.0280578 0.019729072148596552 -0.03176015643435276" rpy="-0.8626241254631761 0.05101616801157339 0.47690787031828136" />
   </joint>
   <joint name="index_base" type="fixed">
     <parent link="palm" />
     <child link="index_base" />
-    <origin xyz="0.033798999999999996 0.0203561 -0.011111999999999999" rpy="0.0 0.0 0.10149075906520502" />
+    <origin xyz="0.033798999999999996 0.0203561 -0.011111999999999999" rpy="0.0 0.0 0.16285420493943564" />
   </joint>
   <joint name="middle_base" type="fixed">
     <parent link="palm" />
     <child link="middle_base" />
-    <origin xyz="0.03361379999999999 0.0 -0.011111999999999999" rpy="0.0 0.0 -0.012279642660354816" />
+    <origin xyz="0.03361379999999999 0.0 -0.011111999999999999" rpy="0.0 0.0 0.04737389677431302" />
   </joint>
   <joint name="ring_base" type="fixed">
     <parent link="palm" />
     <child link="ring_base" />
-    <origin xyz="0.02676139999999999 -0.0167066 -0.011111999999999999" rpy="0.0 0.0 -0.07157607981245494" />
+    <origin xyz="0.02676139999999999 -0.0167066 -0.011111999999999999" rpy="0.0 0.0 -0.03034060384968061" />
   </joint>
   <joint name="little_base" type="fixed">
     <parent link="palm" />
     <child link="little_base" />
-    <origin xyz="0.019168199999999993 -0.0326022 -0.011111999999999999" rpy="0.0 0.0 -0.2080964988180382" />
+    <origin xyz="0.019168199999999993 -0.0326022 -0.011111999999999999" rpy="0.0 0.0 -0.18985960903986682" />
   </joint>
   <joint name="thumb_tip_joint" type="fixed">
     <parent link="thumb_l3" />
     <child link="thumb_tip" />
-    <origin xyz="0.02235891211805987 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.017378282824577315 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="index_tip_joint" type="fixed">
     <parent link="index_l3" />
     <child link="index_tip" />
-    <origin xyz="0.013437301866360309 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.014068070678397916 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="middle_tip_joint" type="fixed">
     <parent link="middle_l3" />
     <child link="middle_tip" />
-    <origin xyz="0.015179091101574093 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.016113992075124817 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="ring_tip_joint" type="fixed">
     <parent link="ring_l3" />
     <child link="ring_tip" />
-    <origin xyz="0.015360741228111142 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.0174006591414615 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="little_tip_joint" type="fixed">
     <parent link="little_l3" />
     <child link="little_tip" />
-    <origin xyz="0.012639863657517077 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.012491060622116882 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
 </robot>
