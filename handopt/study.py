@@ -209,9 +209,7 @@ def make_storage(url: str | None = None):
     else:
         kwargs.update(heartbeat_interval=HEARTBEAT_S, grace_period=STALE_AFTER_S)
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)  # the heartbeat arguments
-            return optuna.storages.RDBStorage(url, **kwargs)
+        return _rdb_storage(url, kwargs)
     except ImportError as e:
         cause = f" ({e.__cause__})" if e.__cause__ else ""
         raise StudyError(f"--storage {_redact(url)!r}: the database driver is missing{cause}; for postgresql:// "
@@ -219,6 +217,23 @@ def make_storage(url: str | None = None):
     except Exception as e:  # noqa: BLE001 - sqlalchemy's errors (bad URL, no server, bad login) as one line
         first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise StudyError(f"--storage {_redact(url)!r}: cannot open the storage ({type(e).__name__}: {first})") from None
+
+
+def _rdb_storage(url: str, kwargs: dict, tries: int = 4):
+    """RDBStorage, retried when another process is creating the same tables at the same instant
+    (machines started together on an empty database)."""
+    import optuna
+    import sqlalchemy.exc
+
+    for k in range(tries):
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)  # the heartbeat arguments
+                return optuna.storages.RDBStorage(url, **kwargs)
+        except (sqlalchemy.exc.IntegrityError, sqlalchemy.exc.ProgrammingError):  # duplicate table / type
+            if k == tries - 1:
+                raise
+            time.sleep(0.5 * (k + 1))
 
 
 def _redact(url: str) -> str:
