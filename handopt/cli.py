@@ -421,7 +421,7 @@ def _add_refine_parser(sub):
                                       "(continuous parameters; improved designs become new trials)")
     r.add_argument("config", help="the study's YAML config")
     r.add_argument("--study", help="study name (default: the config's name)")
-    r.add_argument("--storage", help="Optuna storage of the study")
+    r.add_argument("--storage", help=STORAGE_HELP)
     r.add_argument("--trials", default="pareto", help="'pareto' (the AI / actuators front), 'best', or numbers 3,17")
     r.add_argument("--steps", type=int, default=40, help="gradient steps per design")
     r.add_argument("--lr", type=float, default=0.03, help="Adam step, as a fraction of each parameter's range")
@@ -507,7 +507,7 @@ def _add_coupling_parser(sub):
     c.add_argument("--actuators", type=int, default=2, help="structure: the human-like template with K actuators")
     c.add_argument("--trial", help="structure: this trial of the study ('best' or a number) instead of the template")
     c.add_argument("--study", help="study name (default: the config's name)")
-    c.add_argument("--storage", help="Optuna storage of the study")
+    c.add_argument("--storage", help=STORAGE_HELP)
     c.add_argument("--dataset", help="human postures: a user dataset with q_<joint> columns in degrees "
                                      "(default: the flat hand and the 33 GRASP final postures)")
     c.add_argument("--enqueue", action="store_true", help="enqueue the fitted design as the study's next trial")
