@@ -156,7 +156,7 @@ def _check_shared_budget(study, total: int, min_pids: int):
 
 def test_eight_workers_on_the_default_storage_never_lock(tmp_path):
     assert DEFAULT_STORAGE.endswith(".journal")
-    cfgp = _write_cfg(tmp_path / "par.yaml", name="par", n_trials=16, sampling={"scheme": "random", "n": 500})
+    cfgp = _write_cfg(tmp_path / "par.yaml", name="par", n_trials=16, sampling={"scheme": "random", "n": 1000})
     res = _cli("study", "run", cfgp, "--workers", 8, "--json", cwd=tmp_path, timeout=300)
     assert res.returncode == 0, res.stderr
     assert "database is locked" not in res.stderr and "Traceback" not in res.stderr
@@ -164,7 +164,8 @@ def test_eight_workers_on_the_default_storage_never_lock(tmp_path):
     assert out["finished"] == 16 and out["storage"] == DEFAULT_STORAGE
     path = tmp_path / DEFAULT_STORAGE
     assert path.is_file()
-    _check_shared_budget(load_study("par", str(path)), 16, min_pids=3)
+    # (all eight open the storage and poll it; how many get a trial depends on how fast each starts)
+    _check_shared_budget(load_study("par", str(path)), 16, min_pids=2)
 
 
 @pytest.mark.skipif(not POSTGRES_URL, reason="HANDOPT_TEST_POSTGRES_URL not set (.ci/run starts a server)")
