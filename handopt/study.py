@@ -27,7 +27,7 @@ is a JournalFileStorage, the default being ``results/studies.journal``: an appen
 file that many local processes share under a file lock, so ``--workers 8`` never meets
 SQLite's "database is locked".  ``sqlite:///FILE`` still works (one process at a time is what
 SQLite is good at); ``postgresql://user:pw@host/db`` (driver: the ``postgres`` extra) lets
-processes on several machines run one study.  ``n_trials`` is the study's *total*: every
+processes on several machines run one study.  ``n_trials`` is the study's *total* (designs added by ``handopt refine`` come on top): every
 process, before it asks a trial, counts the study's finished trials (complete, pruned, or
 failed with a ``fail_reason``) and the running ones, and stops at the total; a trial asked in
 a race beyond it is told FAILED with the user attribute ``surplus`` and not counted.  So a rerun
@@ -299,8 +299,12 @@ def load_study(name: str, storage=None):
 
 
 def _finished(trial) -> bool:
+    """A finished trial of the study's budget; designs added by ``handopt refine`` (user attribute
+    ``refined_from``) are extra and do not use it up."""
     import optuna
 
+    if "refined_from" in trial.user_attrs:
+        return False
     S = optuna.trial.TrialState
     return trial.state in (S.COMPLETE, S.PRUNED) or (trial.state == S.FAIL and "fail_reason" in trial.user_attrs)
 

@@ -174,6 +174,11 @@ def test_refined_designs_join_the_study_with_their_parent(manifold, tmp_path):
     # the refined designs are on the front now
     front = front_ai_actuators(completed(study))
     assert any("refined_from" in t.user_attrs for t in front)
+    # ... and do not use up the study's budget: a top-up to 3 runs nothing, to 4 one sampler trial
+    n_before = len(study.trials)
+    assert len(run_study(cfg, storage=url, manifold=manifold, progress=False).trials) == n_before
+    study = run_study(cfg, n_trials=4, storage=url, manifold=manifold, progress=False)
+    assert len(study.trials) == n_before + 1 and "refined_from" not in study.trials[-1].user_attrs
 
 
 def test_cli_refine_and_surrogate(tmp_path, capsys):
