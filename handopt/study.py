@@ -60,6 +60,9 @@ from .spec import Sampling, SpecError
 DEFAULT_STORAGE = "results/studies.journal"
 HEARTBEAT_S = 20   # database servers: a running trial records a heartbeat this often
 STALE_AFTER_S = 120  # ... and is failed when it has none for this long
+# A journal file's lock is held for one append (milliseconds); one left by a process killed while
+# it held it is broken after this long (Optuna's default, 30 s, made every such rerun wait 30 s).
+JOURNAL_LOCK_GRACE_S = 5
 DIRECTIONS = {"ai": "maximize", "actuators": "minimize", "joints": "minimize"}
 
 
@@ -184,7 +187,7 @@ def make_storage(url: str | None = None):
     if url in (":memory:", "memory"):
         return optuna.storages.InMemoryStorage()
     if url.startswith("journal://") or url.endswith((".log", ".journal")):
-        from optuna.storages.journal import JournalFileBackend, JournalStorage
+        from optuna.storages.journal import JournalFileBackend, JournalFileSymlinkLock, JournalStorage
 
         path = url[len("journal://"):] if url.startswith("journal://") else url
         if not path:
@@ -194,7 +197,8 @@ def make_storage(url: str | None = None):
         if Path(path).is_dir():
             raise StudyError(f"--storage {url!r}: {path} is a folder, expected a journal file")
         try:
-            return JournalStorage(JournalFileBackend(path))
+            lock = JournalFileSymlinkLock(path, grace_period=JOURNAL_LOCK_GRACE_S)
+            return JournalStorage(JournalFileBackend(path, lock_obj=lock))
         except OSError as e:
             raise StudyError(f"--storage {url!r}: cannot open the journal file {path} ({e.strerror})") from None
     kwargs: dict = {}

@@ -113,8 +113,13 @@ def test_kill_9_mid_trial_then_rerun_resumes_and_keeps_every_finished_trial_once
     assert 2 <= len(before) < 5
     assert load_study("kill", url).trials[victim].state.name == "RUNNING"   # left behind by the dead process
 
+    # the worst moment: killed while appending, holding the journal's lock (a dangling symlink)
+    lock = Path(url + ".lock")
+    if not lock.is_symlink():
+        os.symlink(url, lock)
     res = _cli("study", "run", cfgp, "--storage", url, "--json")
     assert res.returncode == 0, res.stderr
+    assert not lock.is_symlink()                                   # broken after JOURNAL_LOCK_GRACE_S
     assert json.loads(res.stdout.strip().splitlines()[-1])["finished"] == 5
     study = load_study("kill", url)
     trials = study.trials
