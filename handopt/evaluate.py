@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from .kinematics import HandModel
+from .kinematics import HandModel, TipKinematics
 from .manifold.frozen import FrozenManifold, load_default
 from .sampling import actuators_to_joints, sample_actuators
 from .spec import HandSpec, SpecError
@@ -28,11 +28,9 @@ class Score:
 def _pose_chunks(model: HandModel, actuation, u, hand_length: float, manifold: FrozenManifold,
                  chunk: int = 50000, fast: bool = True):
     """Encoded fingertip poses, chunk by chunk; ``fast``: the path-only kinematics
-    (:class:`~handopt.manifold.fastproject.TipKinematics`, same float64 result) where it applies."""
+    (:class:`~handopt.kinematics.TipKinematics`, same float64 result) where it applies."""
     tk = None
     if fast:
-        from .manifold.fastproject import TipKinematics
-
         tk = TipKinematics.build(model)
     for s in range(0, len(u), chunk):
         q = actuators_to_joints(actuation, u[s:s + chunk])

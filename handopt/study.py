@@ -755,8 +755,17 @@ def plot_pareto(studies: Sequence, out, references: Sequence[Mapping] = (), titl
             ax.step(fk, fa, where="post", color="C3", lw=1.5)
             ax.plot(fk, fa, "o", color="C3", ms=6, label="Pareto front (trial number)")
             for x, y, t in zip(fk, fa, fr):
-                ax.annotate(f"#{t.number}: {y:.1f}", (x, y), xytext=(5, 3), textcoords="offset points", fontsize=7,
-                            color="C3")
+                src = f" (refined #{t.user_attrs['refined_from']})" if "refined_from" in t.user_attrs else ""
+                ax.annotate(f"#{t.number}{src}: {y:.1f}", (x, y), xytext=(5, 3), textcoords="offset points",
+                            fontsize=7, color="C3")
+            # refined designs and the trials they came from
+            for t in tr:
+                if "refined_from" in t.user_attrs:
+                    par = next((p for p in tr if p.number == t.user_attrs["refined_from"]), None)
+                    if par is not None:
+                        ax.annotate("", (t.user_attrs["n_actuators"], t.user_attrs["ai"]),
+                                    xytext=(par.user_attrs["n_actuators"], par.user_attrs["ai"]),
+                                    arrowprops={"arrowstyle": "->", "color": "C1", "lw": 0.9})
         for j, r in enumerate(refs):
             if r["hand"] == "human":  # 23 independent joints: a level, not a point on this axis
                 ax.axhline(r["ai"], color="0.4", ls="--", lw=0.8)
@@ -781,7 +790,9 @@ def plot_pareto(studies: Sequence, out, references: Sequence[Mapping] = (), titl
     axes[0][0].set_ylim(0, top * 1.1)
     if refs:
         axes[0][0].plot([], [], "k^", label=f"reference hands ({sample_note})")
-    axes[0][0].legend(fontsize=7, loc="upper right")
+    if any("refined_from" in t.user_attrs for tr in all_tr.values() for t in tr):
+        axes[0][0].plot([], [], color="C1", lw=0.9, label="gradient refinement: trial -> refined design")
+    axes[0][0].legend(fontsize=7, loc="center right")
     if title:
         fig.suptitle(title, fontsize=10)
     fig.tight_layout()

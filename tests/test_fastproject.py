@@ -7,7 +7,8 @@ from handopt.evaluate import poses_of, score_spec
 from handopt.hands import get_hand
 from handopt.kinematics import HandModel
 from handopt.manifold import fastproject as fpm
-from handopt.manifold.fastproject import FastProjector, TipKinematics, dense_project
+from handopt.kinematics import TipKinematics
+from handopt.manifold.fastproject import FastProjector, dense_project
 from handopt.manifold.frozen import load_default
 from handopt.random_hands import random_hand
 from handopt.sampling import actuators_to_joints, sample_actuators

@@ -58,7 +58,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-__all__ = ["FastProjector", "TipKinematics", "native_kernel_available", "dense_project"]
+__all__ = ["FastProjector", "native_kernel_available", "dense_project"]
 
 DEFAULT_TOL = 5e-5          # skipped mass per latent coordinate (rigorous part of the error)
 DEFAULT_MARGIN = 1e-4       # cell certification margin (the accuracy target)
@@ -542,126 +542,6 @@ class FastProjector:
             Yu = torch.as_tensor(Y, dtype=torch.float64).index_select(0, unsure)
             X[unsure] = dense_project(Yu, self.Y + self.y_mean, self.y_mean, self.A, self.gamma)
         return grid.cell_index(X), X, int(unsure.numel())
-
-
-# ---------------------------------------------------------------------------------------------
-# fast fingertip kinematics (scoring hot path)
-# ---------------------------------------------------------------------------------------------
-def _axis_frame(a: torch.Tensor) -> torch.Tensor:
-    """A rotation W (3x3) with W e_z = a (unit)."""
-    a = a / a.norm()
-    t = torch.tensor([1.0, 0.0, 0.0], dtype=a.dtype) if abs(float(a[0])) < 0.9 else torch.tensor([0.0, 1.0, 0.0], dtype=a.dtype)
-    x = t - (t @ a) * a
-    x = x / x.norm()
-    y = torch.linalg.cross(a, x)
-    return torch.stack([x, y, a], 1)
-
-
-class TipKinematics:
-    """Fingertip frames in the palm frame for a :class:`~handopt.kinematics.HandModel`, fast.
-
-    Same result as ``HandModel.tip_frames`` (float64), computed only along the palm -> tip paths
-    in structure-of-arrays form: each revolute joint is rotated to a z axis
-    (``R(a, t) = W Rz(t) W^T``, the constant ``W`` folded into the neighbouring fixed
-    transforms), so a joint costs one 4x4 GEMM over the batch plus a 2-column rotation.
-    Returns None from :meth:`build` when the model is outside what it handles (a palm that is
-    not an ancestor of every tip, prismatic joints, or a geometry override).
-    """
-
-    def __init__(self, steps, n_chain: int, col: torch.Tensor, q_fixed: torch.Tensor):
-        self.steps = steps  # per digit: list of ("const", 4x4) / ("rev", chain joint index)
-        self.n_chain = n_chain
-        self.col = col
-        self.q_fixed = q_fixed
-
-    @classmethod
-    def build(cls, model) -> "TipKinematics | None":
-        if getattr(model, "_geometry", None) is not None:
-            return None
-        c = model.chain
-        parent = c._direct_parent_idx.tolist() if hasattr(c._direct_parent_idx, "tolist") else list(c._direct_parent_idx)
-        jtype = c.joint_type_indices.tolist()
-        jidx = c._joint_indices_clamped.tolist()
-        static = c._static_offsets.to(torch.float64)
-        axes = c.axes.to(torch.float64)
-        palm = int(model._palm_idx.reshape(-1)[0])
-        steps = []
-        for d, tip in enumerate(model._tip_idx.reshape(-1).tolist()):
-            path = []
-            f = tip
-            while f != palm:
-                if f < 0:
-                    return None  # palm is not an ancestor of this tip
-                path.append(f)
-                f = parent[f]
-            path.reverse()
-            seq = []
-            M = torch.eye(4, dtype=torch.float64)
-            actuated = set(model._col.tolist())
-            for f in path:
-                M = M @ static[f]
-                if jtype[f] == 0:
-                    continue
-                if jtype[f] != 1:
-                    return None  # prismatic: not handled here
-                if jidx[f] not in actuated:  # held at its fixed value: a constant rotation
-                    W = torch.eye(4, dtype=torch.float64)
-                    W[:3, :3] = _axis_frame(axes[jidx[f]])
-                    t = float(model._q_fixed[jidx[f]])
-                    Rz = torch.eye(4, dtype=torch.float64)
-                    Rz[0, 0] = Rz[1, 1] = math.cos(t)
-                    Rz[0, 1], Rz[1, 0] = -math.sin(t), math.sin(t)
-                    M = M @ W @ Rz @ W.T
-                    continue
-                W = torch.eye(4, dtype=torch.float64)
-                W[:3, :3] = _axis_frame(axes[jidx[f]])
-                seq.append(("const", M @ W))
-                seq.append(("rev", jidx[f]))
-                M = W.T.clone()
-            M = M @ model.tip_offsets[d].to(torch.float64)
-            seq.append(("const", M))
-            # merge consecutive constants
-            merged = []
-            for op in seq:
-                if merged and op[0] == "const" and merged[-1][0] == "const":
-                    merged[-1] = ("const", merged[-1][1] @ op[1])
-                else:
-                    merged.append(op)
-            steps.append(merged)
-        return cls(steps, model._n_chain, model._col.clone(), model._q_fixed.to(torch.float64).clone())
-
-    def encode(self, q: torch.Tensor, hand_length: float, position_scale: float) -> torch.Tensor:
-        """Pose vectors (B, 60) of joint angles q (B, n_joints): FK + :func:`handopt.encoding.encode`."""
-        q = torch.as_tensor(q, dtype=torch.float64)
-        B = q.shape[0]
-        th = self.q_fixed.expand(B, -1).clone()
-        if self.col.numel():
-            th[:, self.col] = q
-        thT = th.T.contiguous()
-        cos, sin = torch.cos(thT), torch.sin(thT)
-        out = torch.empty(5, 4, 3, B, dtype=torch.float64)  # digit, [t, x, y, z columns], xyz, sample
-        for d, seq in enumerate(self.steps):
-            S = None  # (4, 3B): rows = [x col, y col, z col, t] of the running transform
-            for kind, val in seq:
-                if kind == "const":
-                    Ct = val.T  # S' = C^T S  (row-vector form of right-multiplication)
-                    if S is None:
-                        S = Ct[:, :3].reshape(4, 3, 1).expand(4, 3, B).reshape(4, 3 * B).clone()
-                    else:
-                        S = torch.mm(Ct, S)
-                else:
-                    if S is None:
-                        S = torch.eye(4, dtype=torch.float64)[:, :3].reshape(4, 3, 1).expand(4, 3, B).reshape(4, 3 * B).clone()
-                    c, s = cos[val], sin[val]
-                    x = S[0].view(3, B)
-                    y = S[1].view(3, B)
-                    x_new = x * c + y * s
-                    y.mul_(c).sub_(x * s)
-                    x.copy_(x_new)
-            S = S.view(4, 3, B)
-            out[d, 0] = S[3] * (position_scale / hand_length)
-            out[d, 1:] = S[:3]
-        return out.permute(3, 0, 1, 2).reshape(B, 60)
 
 
 # ---------------------------------------------------------------------------------------------
