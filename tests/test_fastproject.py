@@ -57,12 +57,15 @@ def test_dense_reference_matches_gp_project(fm, sd, pose_sets):
 
 
 @pytest.mark.parametrize("name", ["human_test", "michelangelo", "human_hand", "random"])
-@pytest.mark.parametrize("native", [True, False])
-def test_fast_equals_dense(proj, sd, pose_sets, name, native):
-    if native and not fpm.native_kernel_available():
+@pytest.mark.parametrize("native", ["fused", "gemm", "torch"])
+def test_fast_equals_dense(proj, sd, pose_sets, name, native, monkeypatch):
+    """The fused kernel, GEMM + the exp-accumulate kernel, and pure torch all meet the target."""
+    if native != "torch" and not fpm.native_kernel_available():
         pytest.skip("no C compiler: the native kernel is unavailable")
+    if native == "gemm":
+        monkeypatch.setattr(fpm, "_FUSED", None)
     Y = pose_sets[name]
-    proj.native = native
+    proj.native = native != "torch"
     try:
         X, skipped, _ = proj.project(Y, return_bound=True)
     finally:
@@ -91,6 +94,28 @@ def test_skipped_mass_is_bounded(proj, pose_sets, name):
     skipped_cols = ~need[:, proj.label]  # (n, N)
     mass = (K * skipped_cols) @ proj.A.abs()  # (n, 2): sum over skipped centres of |a_nj| K_n
     assert float(mass.max()) <= proj.tol
+
+
+def test_fused_kernel_matches_torch():
+    """exp(U V^T) W over whole 16-centre tiles, for row counts on and off the 4-row blocking."""
+    if not fpm.fused_kernel_available():
+        pytest.skip("no C compiler")
+    g = torch.Generator().manual_seed(4)
+    for B in (1, 4, 9):
+        U = ((torch.rand(B, 64, generator=g) - 0.5) * 0.6).float()
+        V = ((torch.rand(70, 64, generator=g) - 0.5) * 3).float()
+        W = torch.randn(3, 70, generator=g, dtype=torch.float64)
+        VT = fpm._tiles(V)
+        Wp = torch.nn.functional.pad(W, (0, VT.shape[0] * 16 - 70))
+        for ntiles in (1, 3, VT.shape[0]):
+            n = min(70, 16 * ntiles)
+            K = torch.exp(U.double() @ V[:n].double().T)
+            ref, scale = K @ W[:, :n].T, K @ W[:, :n].abs().T
+            # float32 dot products (as torch's float32 GEMM): the exponents carry ~1e-6 rounding, so
+            # the error is relative to sum_n exp(.) |w_n|, not to the (cancelling) result
+            err = (fpm._fused(U, VT, ntiles, Wp) - ref).abs() / scale
+            err32 = (torch.exp((U @ V[:n].T).double()) @ W[:, :n].T - ref).abs() / scale
+            assert float(err.max()) <= max(3 * float(err32.max()), 1e-6), (B, ntiles)
 
 
 def test_native_kernel_matches_torch():

@@ -25,10 +25,15 @@ Evaluation (float32 distances, float64 accumulation)
     needs form (nearly) a prefix and a block of queries needs one GEMM over a contiguous slice.
     ``sum_n a_n exp(.)`` must be accumulated in float64: ``sum_n |a_n|`` is ~2400 per latent
     coordinate while ``|x| <= 2`` (massive cancellation), and float32 products and partial sums
-    lose ~5e-5 latent units.  A small fused C kernel (compiled on first use with the system C
-    compiler, AVX-512 where available; ``HANDOPT_NATIVE=0`` disables it) does exp + float64
-    multiply-accumulate in one pass over the GEMM output; without it the same is done with torch
-    ops (slower, same result to rounding).
+    lose ~5e-5 latent units.  A small C kernel (compiled on first use with the system C
+    compiler, AVX-512 where available; ``HANDOPT_NATIVE=0`` disables it) fuses the whole block:
+    float32 dot products of 4 queries against a tile of 16 centres held in registers, exp, and
+    the float64 multiply-accumulate, so the exponent matrix never goes to memory (the GEMM's
+    inner dimension is only 64, so a library GEMM mostly streams its output: measured 53-61
+    GFLOP/s of a 90 GFLOP/s core); blocks run in worker threads (the kernel releases the GIL).
+    Prefixes are rounded up to whole tiles (the extra centres are evaluated exactly).  Without
+    the compiled kernel a torch GEMM + exp-accumulate does the same (slower, same result to
+    rounding).
 
 Limits: the back-constraint kernel is wide compared with the spread of the human poses
 (``gamma_bc`` = 2: a human-like pose still needs ~60-90 % of the centres at ``tol`` = 5e-5),
@@ -138,9 +143,79 @@ void handopt_expacc(const float* E, int64_t ld, int64_t B, int64_t N, const doub
         out[3 * i] = s0; out[3 * i + 1] = s1; out[3 * i + 2] = s2;
     }
 }
+/* Fused: out[i, 0..2] = sum_n exp(U[i] . V_n) * W[0..2, n] over ntiles tiles of 16 centres, without
+   materialising the (B, n) exponents.  U (B, K) float32 rows; VT (ntiles, K, 16): tile t holds
+   V[16t + j][d] at [t][d][j]; W (3, ldw) float64 with ldw >= 16 ntiles (zero-padded). */
+static void fused_rows1(const float* u, int64_t K, const float* VT, int64_t ntiles, const double* W,
+                        int64_t ldw, double* o) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+    float e[16];
+    for (int64_t t = 0; t < ntiles; ++t) {
+        const float* vt = VT + t * K * 16;
+        for (int j = 0; j < 16; ++j) e[j] = 0.0f;
+        for (int64_t d = 0; d < K; ++d) {
+            const float ud = u[d];
+            for (int j = 0; j < 16; ++j) e[j] += ud * vt[d * 16 + j];
+        }
+        for (int j = 0; j < 16; ++j) {
+            const double v = (double)sexp(e[j]);
+            const int64_t n = t * 16 + j;
+            s0 += v * W[n]; s1 += v * W[ldw + n]; s2 += v * W[2 * ldw + n];
+        }
+    }
+    o[0] = s0; o[1] = s1; o[2] = s2;
+}
+void handopt_fused(const float* U, int64_t B, int64_t K, const float* VT, int64_t ntiles, const double* W,
+                   int64_t ldw, double* out) {
+    int64_t i = 0;
+#if defined(__AVX512F__)
+    const double* w0 = W; const double* w1 = W + ldw; const double* w2 = W + 2 * ldw;
+    for (; i + 4 <= B; i += 4) {
+        const float* u0 = U + i * K; const float* u1 = u0 + K; const float* u2 = u1 + K; const float* u3 = u2 + K;
+        __m512d s00 = _mm512_setzero_pd(), s01 = _mm512_setzero_pd(), s02 = _mm512_setzero_pd();
+        __m512d s10 = _mm512_setzero_pd(), s11 = _mm512_setzero_pd(), s12 = _mm512_setzero_pd();
+        __m512d s20 = _mm512_setzero_pd(), s21 = _mm512_setzero_pd(), s22 = _mm512_setzero_pd();
+        __m512d s30 = _mm512_setzero_pd(), s31 = _mm512_setzero_pd(), s32 = _mm512_setzero_pd();
+        for (int64_t t = 0; t < ntiles; ++t) {
+            const float* vt = VT + t * K * 16;
+            __m512 a0 = _mm512_setzero_ps(), a1 = _mm512_setzero_ps(), a2 = _mm512_setzero_ps(), a3 = _mm512_setzero_ps();
+            for (int64_t d = 0; d < K; ++d) {
+                const __m512 v = _mm512_loadu_ps(vt + d * 16);
+                a0 = _mm512_fmadd_ps(_mm512_set1_ps(u0[d]), v, a0);
+                a1 = _mm512_fmadd_ps(_mm512_set1_ps(u1[d]), v, a1);
+                a2 = _mm512_fmadd_ps(_mm512_set1_ps(u2[d]), v, a2);
+                a3 = _mm512_fmadd_ps(_mm512_set1_ps(u3[d]), v, a3);
+            }
+            const int64_t n = t * 16;
+            const __m512d w0l = _mm512_loadu_pd(w0 + n), w0h = _mm512_loadu_pd(w0 + n + 8);
+            const __m512d w1l = _mm512_loadu_pd(w1 + n), w1h = _mm512_loadu_pd(w1 + n + 8);
+            const __m512d w2l = _mm512_loadu_pd(w2 + n), w2h = _mm512_loadu_pd(w2 + n + 8);
+#define HANDOPT_ACC(a, x0, x1, x2) { \
+                const __m512 ev = vexp16(a); \
+                const __m512d lo = _mm512_cvtps_pd(_mm512_castps512_ps256(ev)); \
+                const __m512d hi = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(ev), 1))); \
+                x0 = _mm512_fmadd_pd(hi, w0h, _mm512_fmadd_pd(lo, w0l, x0)); \
+                x1 = _mm512_fmadd_pd(hi, w1h, _mm512_fmadd_pd(lo, w1l, x1)); \
+                x2 = _mm512_fmadd_pd(hi, w2h, _mm512_fmadd_pd(lo, w2l, x2)); }
+            HANDOPT_ACC(a0, s00, s01, s02)
+            HANDOPT_ACC(a1, s10, s11, s12)
+            HANDOPT_ACC(a2, s20, s21, s22)
+            HANDOPT_ACC(a3, s30, s31, s32)
+#undef HANDOPT_ACC
+        }
+        double* o = out + 3 * i;
+        o[0] = _mm512_reduce_add_pd(s00); o[1] = _mm512_reduce_add_pd(s01); o[2] = _mm512_reduce_add_pd(s02);
+        o[3] = _mm512_reduce_add_pd(s10); o[4] = _mm512_reduce_add_pd(s11); o[5] = _mm512_reduce_add_pd(s12);
+        o[6] = _mm512_reduce_add_pd(s20); o[7] = _mm512_reduce_add_pd(s21); o[8] = _mm512_reduce_add_pd(s22);
+        o[9] = _mm512_reduce_add_pd(s30); o[10] = _mm512_reduce_add_pd(s31); o[11] = _mm512_reduce_add_pd(s32);
+    }
+#endif
+    for (; i < B; ++i) fused_rows1(U + i * K, K, VT, ntiles, W, ldw, out + 3 * i);
+}
 """
 
 _LIB = None
+_FUSED = None
 _LIB_TRIED = False
 _LIB_LOCK = threading.Lock()
 _POOL: ThreadPoolExecutor | None = None
@@ -190,9 +265,15 @@ def _load_native():
                 fn.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_int64,
                                ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p]
                 fn.restype = None
-                if not _self_test(fn):
+                fused = lib.handopt_fused
+                fused.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_int64,
+                                  ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p]
+                fused.restype = None
+                if not (_self_test(fn) and _self_test_fused(fused)):
                     return None
                 _LIB = fn
+                global _FUSED
+                _FUSED = fused
                 return _LIB
             except (OSError, subprocess.SubprocessError):
                 continue
@@ -207,6 +288,38 @@ def _self_test(fn) -> bool:
     fn(E.data_ptr(), 37, 5, 37, W.data_ptr(), 37, out.data_ptr())
     ref = torch.exp(E.double()) @ W.T
     return bool(torch.allclose(out, ref, rtol=1e-6, atol=1e-30))
+
+
+def _tiles(V: torch.Tensor) -> torch.Tensor:
+    """(N, K) float32 rows -> (ceil(N / 16), K, 16) tiles for the fused kernel (zero-padded)."""
+    N, K = V.shape
+    pad = (-N) % 16
+    Vp = torch.nn.functional.pad(V, (0, 0, 0, pad))
+    return Vp.reshape(-1, 16, K).transpose(1, 2).contiguous()
+
+
+def _fused(U: torch.Tensor, VT: torch.Tensor, ntiles: int, W: torch.Tensor) -> torch.Tensor:
+    """(B, 3) float64 = exp(U @ V[:16 ntiles].T) @ W[:, :16 ntiles].T with the fused kernel."""
+    B, K = U.shape
+    out = torch.empty(B, 3, dtype=torch.float64)
+    _FUSED(U.data_ptr(), B, K, VT.data_ptr(), ntiles, W.data_ptr(), W.shape[1], out.data_ptr())
+    return out
+
+
+def _self_test_fused(fn) -> bool:
+    g = torch.Generator().manual_seed(1)
+    U = (torch.rand(7, 64, generator=g) - 0.5).float()
+    V = (torch.rand(37, 64, generator=g) - 0.5).float() * 4
+    W = torch.nn.functional.pad(torch.randn(3, 37, generator=g, dtype=torch.float64), (0, 11))
+    VT = _tiles(V)
+    out = torch.empty(7, 3, dtype=torch.float64)
+    fn(U.data_ptr(), 7, 64, VT.data_ptr(), 3, W.data_ptr(), 48, out.data_ptr())
+    ref = torch.exp((U.double() @ V.double().T)) @ W[:, :37].T
+    return bool(torch.allclose(out, ref, rtol=1e-5, atol=1e-9))
+
+
+def fused_kernel_available() -> bool:
+    return _load_native() is not None and _FUSED is not None
 
 
 def native_kernel_available() -> bool:
@@ -433,7 +546,9 @@ class FastProjector:
             V = torch.cat([v, -0.5 * self.gamma * (v * v).sum(1, keepdim=True)], 1).float()
             V = torch.nn.functional.pad(V, (0, self._pad)).contiguous()  # zero columns: GEMM-friendly width
             W = self.W[:, cols].contiguous()
-            t = (V, W, end)
+            VT = _tiles(V)                                             # fused-kernel layout
+            Wp = torch.nn.functional.pad(W, (0, VT.shape[0] * 16 - W.shape[1])).contiguous()
+            t = (V, W, end, VT, Wp)
             self._ref_cache[ref] = t
         return t
 
@@ -479,7 +594,7 @@ class FastProjector:
         seg = [0] + change + [rows_all.numel()]
         for a, b in zip(seg[:-1], seg[1:]):
             ref = int(ref_all[a])
-            V, W, end = self._ref_tables(ref)
+            V, W, end, VT, Wp = self._ref_tables(ref)
             rows_g = rows_all[a:b]
             u = Yc.index_select(0, rows_g) - self.R[ref]
             U = torch.cat([(g * u).float(), torch.ones(rows_g.numel(), 1), torch.zeros(rows_g.numel(), self._pad)], 1)
@@ -496,21 +611,31 @@ class FastProjector:
                 P = int(Pi[e - 1])
                 if P == 0:
                     continue
-                tasks.append((U[s:e], V, W, P, rows_g[s:e], fac[s:e]))
+                tasks.append((U[s:e], V, W, P, rows_g[s:e], fac[s:e], VT, Wp))
                 pairs += (e - s) * P
         self._run_blocks(tasks, out)
         return pairs, int(near.numel())
 
     def _run_blocks(self, tasks, out: torch.Tensor) -> None:
-        """Evaluate the blocks; with several torch threads, in that many worker threads that each
-        run single-threaded GEMMs and kernels (small blocks scale better this way than with a
-        multi-threaded GEMM per block)."""
+        """Evaluate the blocks.  With the fused kernel (exp(U V^T) W in one pass, no exponent
+        matrix in memory), blocks run in ``torch.get_num_threads()`` worker threads (the kernel
+        releases the GIL).  Otherwise a GEMM then the exp-accumulate kernel (or torch) per block."""
+        threads = torch.get_num_threads()
+        if self.native and fused_kernel_available():
+            def fused(t):
+                U, _, _, P, rows, fac, VT, Wp = t
+                return rows, _fused(U, VT, -(-P // 16), Wp).mul_(fac)
+
+            results = map(fused, tasks) if threads <= 1 or len(tasks) < 2 else _pool().map(fused, tasks)
+            for rows, R in results:
+                out[rows] = R
+            return
+
         def one(t):
-            U, V, W, P, rows, fac = t
+            U, V, W, P, rows, fac = t[:6]
             E = torch.mm(U, V[:P].T)
             return rows, _expacc(E, W, self.native, P, threads=1).mul_(fac)
 
-        threads = torch.get_num_threads()
         if threads <= 1 or len(tasks) < 2 * threads or not self.parallel_blocks:
             for t in tasks:
                 rows, R = one(t) if threads <= 1 else (t[4], _expacc(torch.mm(t[0], t[1][:t[3]].T), t[2],
