@@ -73,6 +73,7 @@ DEFAULT_MARGIN = 1e-4       # cell certification margin (the accuracy target)
 # ---------------------------------------------------------------------------------------------
 _C_SOURCE = r"""
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 #if defined(__AVX512F__)
 #include <immintrin.h>
@@ -169,45 +170,60 @@ void handopt_fused(const float* U, int64_t B, int64_t K, const float* VT, int64_
                    int64_t ldw, double* out) {
     int64_t i = 0;
 #if defined(__AVX512F__)
+    /* Loop order: blocks of TB tiles outside, groups of 4 queries inside, so a block of centres
+       (TB * 4 KiB) is read from cache once per query group instead of streaming every tile of the
+       prefix per group; the 12 float64 accumulators of each group live in acc between blocks. */
+    const int64_t TB = 16;
     const double* w0 = W; const double* w1 = W + ldw; const double* w2 = W + 2 * ldw;
-    for (; i + 4 <= B; i += 4) {
-        const float* u0 = U + i * K; const float* u1 = u0 + K; const float* u2 = u1 + K; const float* u3 = u2 + K;
-        __m512d s00 = _mm512_setzero_pd(), s01 = _mm512_setzero_pd(), s02 = _mm512_setzero_pd();
-        __m512d s10 = _mm512_setzero_pd(), s11 = _mm512_setzero_pd(), s12 = _mm512_setzero_pd();
-        __m512d s20 = _mm512_setzero_pd(), s21 = _mm512_setzero_pd(), s22 = _mm512_setzero_pd();
-        __m512d s30 = _mm512_setzero_pd(), s31 = _mm512_setzero_pd(), s32 = _mm512_setzero_pd();
-        for (int64_t t = 0; t < ntiles; ++t) {
-            const float* vt = VT + t * K * 16;
-            __m512 a0 = _mm512_setzero_ps(), a1 = _mm512_setzero_ps(), a2 = _mm512_setzero_ps(), a3 = _mm512_setzero_ps();
-            for (int64_t d = 0; d < K; ++d) {
-                const __m512 v = _mm512_loadu_ps(vt + d * 16);
-                a0 = _mm512_fmadd_ps(_mm512_set1_ps(u0[d]), v, a0);
-                a1 = _mm512_fmadd_ps(_mm512_set1_ps(u1[d]), v, a1);
-                a2 = _mm512_fmadd_ps(_mm512_set1_ps(u2[d]), v, a2);
-                a3 = _mm512_fmadd_ps(_mm512_set1_ps(u3[d]), v, a3);
-            }
-            const int64_t n = t * 16;
-            const __m512d w0l = _mm512_loadu_pd(w0 + n), w0h = _mm512_loadu_pd(w0 + n + 8);
-            const __m512d w1l = _mm512_loadu_pd(w1 + n), w1h = _mm512_loadu_pd(w1 + n + 8);
-            const __m512d w2l = _mm512_loadu_pd(w2 + n), w2h = _mm512_loadu_pd(w2 + n + 8);
+    const int64_t B4 = B - B % 4;
+    double* acc = (double*)calloc((size_t)(B4 > 0 ? B4 : 1) * 24, sizeof(double));
+    if (acc != NULL) {
+        for (int64_t tb = 0; tb < ntiles; tb += TB) {
+            const int64_t te = tb + TB < ntiles ? tb + TB : ntiles;
+            for (i = 0; i < B4; i += 4) {
+                const float* u0 = U + i * K; const float* u1 = u0 + K; const float* u2 = u1 + K; const float* u3 = u2 + K;
+                double* ac = acc + i * 24;
+                __m512d s00 = _mm512_loadu_pd(ac), s01 = _mm512_loadu_pd(ac + 8), s02 = _mm512_loadu_pd(ac + 16);
+                __m512d s10 = _mm512_loadu_pd(ac + 24), s11 = _mm512_loadu_pd(ac + 32), s12 = _mm512_loadu_pd(ac + 40);
+                __m512d s20 = _mm512_loadu_pd(ac + 48), s21 = _mm512_loadu_pd(ac + 56), s22 = _mm512_loadu_pd(ac + 64);
+                __m512d s30 = _mm512_loadu_pd(ac + 72), s31 = _mm512_loadu_pd(ac + 80), s32 = _mm512_loadu_pd(ac + 88);
+                for (int64_t t = tb; t < te; ++t) {
+                    const float* vt = VT + t * K * 16;
+                    __m512 a0 = _mm512_setzero_ps(), a1 = _mm512_setzero_ps(), a2 = _mm512_setzero_ps(), a3 = _mm512_setzero_ps();
+                    for (int64_t d = 0; d < K; ++d) {
+                        const __m512 v = _mm512_loadu_ps(vt + d * 16);
+                        a0 = _mm512_fmadd_ps(_mm512_set1_ps(u0[d]), v, a0);
+                        a1 = _mm512_fmadd_ps(_mm512_set1_ps(u1[d]), v, a1);
+                        a2 = _mm512_fmadd_ps(_mm512_set1_ps(u2[d]), v, a2);
+                        a3 = _mm512_fmadd_ps(_mm512_set1_ps(u3[d]), v, a3);
+                    }
+                    const int64_t n = t * 16;
+                    const __m512d w0l = _mm512_loadu_pd(w0 + n), w0h = _mm512_loadu_pd(w0 + n + 8);
+                    const __m512d w1l = _mm512_loadu_pd(w1 + n), w1h = _mm512_loadu_pd(w1 + n + 8);
+                    const __m512d w2l = _mm512_loadu_pd(w2 + n), w2h = _mm512_loadu_pd(w2 + n + 8);
 #define HANDOPT_ACC(a, x0, x1, x2) { \
-                const __m512 ev = vexp16(a); \
-                const __m512d lo = _mm512_cvtps_pd(_mm512_castps512_ps256(ev)); \
-                const __m512d hi = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(ev), 1))); \
-                x0 = _mm512_fmadd_pd(hi, w0h, _mm512_fmadd_pd(lo, w0l, x0)); \
-                x1 = _mm512_fmadd_pd(hi, w1h, _mm512_fmadd_pd(lo, w1l, x1)); \
-                x2 = _mm512_fmadd_pd(hi, w2h, _mm512_fmadd_pd(lo, w2l, x2)); }
-            HANDOPT_ACC(a0, s00, s01, s02)
-            HANDOPT_ACC(a1, s10, s11, s12)
-            HANDOPT_ACC(a2, s20, s21, s22)
-            HANDOPT_ACC(a3, s30, s31, s32)
+                    const __m512 ev = vexp16(a); \
+                    const __m512d lo = _mm512_cvtps_pd(_mm512_castps512_ps256(ev)); \
+                    const __m512d hi = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(ev), 1))); \
+                    x0 = _mm512_fmadd_pd(hi, w0h, _mm512_fmadd_pd(lo, w0l, x0)); \
+                    x1 = _mm512_fmadd_pd(hi, w1h, _mm512_fmadd_pd(lo, w1l, x1)); \
+                    x2 = _mm512_fmadd_pd(hi, w2h, _mm512_fmadd_pd(lo, w2l, x2)); }
+                    HANDOPT_ACC(a0, s00, s01, s02)
+                    HANDOPT_ACC(a1, s10, s11, s12)
+                    HANDOPT_ACC(a2, s20, s21, s22)
+                    HANDOPT_ACC(a3, s30, s31, s32)
 #undef HANDOPT_ACC
+                }
+                _mm512_storeu_pd(ac, s00); _mm512_storeu_pd(ac + 8, s01); _mm512_storeu_pd(ac + 16, s02);
+                _mm512_storeu_pd(ac + 24, s10); _mm512_storeu_pd(ac + 32, s11); _mm512_storeu_pd(ac + 40, s12);
+                _mm512_storeu_pd(ac + 48, s20); _mm512_storeu_pd(ac + 56, s21); _mm512_storeu_pd(ac + 64, s22);
+                _mm512_storeu_pd(ac + 72, s30); _mm512_storeu_pd(ac + 80, s31); _mm512_storeu_pd(ac + 88, s32);
+            }
         }
-        double* o = out + 3 * i;
-        o[0] = _mm512_reduce_add_pd(s00); o[1] = _mm512_reduce_add_pd(s01); o[2] = _mm512_reduce_add_pd(s02);
-        o[3] = _mm512_reduce_add_pd(s10); o[4] = _mm512_reduce_add_pd(s11); o[5] = _mm512_reduce_add_pd(s12);
-        o[6] = _mm512_reduce_add_pd(s20); o[7] = _mm512_reduce_add_pd(s21); o[8] = _mm512_reduce_add_pd(s22);
-        o[9] = _mm512_reduce_add_pd(s30); o[10] = _mm512_reduce_add_pd(s31); o[11] = _mm512_reduce_add_pd(s32);
+        for (i = 0; i < B4; ++i)
+            for (int k = 0; k < 3; ++k) out[3 * i + k] = _mm512_reduce_add_pd(_mm512_loadu_pd(acc + i * 24 + 8 * k));
+        free(acc);
+        i = B4;
     }
 #endif
     for (; i < B; ++i) fused_rows1(U + i * K, K, VT, ntiles, W, ldw, out + 3 * i);
