@@ -170,7 +170,7 @@ def bench_projection(quick: bool = False) -> dict:
     for name, Y in loads.items():
         Yt_ = torch.as_tensor(Y)
         fp.project(Yt_[:2000])  # warm the reference tables
-        t_fast, (X, skipped, _) = _best(lambda: fp.project(Yt_, return_bound=True), rep)
+        t_fast, (X, skipped) = _best(lambda: fp.project(Yt_, return_bound=True), rep)
         stats = dict(fp.stats)
         t64, X64 = _best(lambda: gp.project(Yt_), rep)
         t32, X32 = _best(lambda: _dense32(Yt_, Yt32, tn32, A32, mean, gamma), rep)

@@ -57,17 +57,22 @@ def test_dense_reference_matches_gp_project(fm, sd, pose_sets):
 
 
 @pytest.mark.parametrize("name", ["human_test", "michelangelo", "human_hand", "random"])
-@pytest.mark.parametrize("native", ["fused", "gemm", "torch"])
+@pytest.mark.parametrize("native", ["amx", "fused", "gemm", "torch"])
 def test_fast_equals_dense(proj, sd, pose_sets, name, native, monkeypatch):
-    """The fused kernel, GEMM + the exp-accumulate kernel, and pure torch all meet the target."""
+    """The AMX kernel, the fused kernel, GEMM + the exp-accumulate kernel, and pure torch all
+    meet the target."""
+    if native == "amx" and not fpm.amx_kernel_available():
+        pytest.skip("no AMX-BF16 here (or no compiler for it)")
     if native != "torch" and not fpm.native_kernel_available():
         pytest.skip("no C compiler: the native kernel is unavailable")
+    if native in ("fused", "gemm"):
+        monkeypatch.setattr(fpm, "_AMX", None)
     if native == "gemm":
         monkeypatch.setattr(fpm, "_FUSED", None)
     Y = pose_sets[name]
     proj.native = native != "torch"
     try:
-        X, skipped, _ = proj.project(Y, return_bound=True)
+        X, skipped = proj.project(Y, return_bound=True)
     finally:
         proj.native = True
     X0 = _dense(Y, sd)
@@ -94,6 +99,64 @@ def test_skipped_mass_is_bounded(proj, pose_sets, name):
     skipped_cols = ~need[:, proj.label]  # (n, N)
     mass = (K * skipped_cols) @ proj.A.abs()  # (n, 2): sum over skipped centres of |a_nj| K_n
     assert float(mass.max()) <= proj.tol
+
+
+def test_amx_plan_is_the_torch_plan(proj, pose_sets):
+    """The compiled plan of the AMX path keeps the rows the torch plan keeps and gives each the
+    prefix the torch plan's need mask implies (the same bound; its rearranged form may only be
+    more conservative)."""
+    if not fpm.amx_kernel_available():
+        pytest.skip("no AMX-BF16 here")
+    for name in ("human_test", "michelangelo", "random"):
+        Yc = pose_sets[name][:2000] - proj.y_mean
+        near, D2, need = proj._plan(Yc)
+        near_a, ref_a, P_a = proj._plan(Yc, amx=True)
+        assert torch.equal(near_a, near), name
+        ref = proj.cluster_ref[D2.argmin(1)]
+        P = torch.where(need, proj._ends.index_select(0, ref), 0).max(1).values
+        assert torch.equal(ref_a, ref), name
+        assert bool((P_a >= P).all()) and float((P_a > P).double().mean()) < 0.01, name
+
+
+@pytest.mark.parametrize("name", ["human_test", "michelangelo"])
+def test_amx_skipped_mass_is_bounded(proj, pose_sets, name):
+    """What the AMX path leaves out (the centres past each row's prefix) is at most tol."""
+    if not fpm.amx_kernel_available():
+        pytest.skip("no AMX-BF16 here")
+    Yc = pose_sets[name][:1500] - proj.y_mean
+    near, ref, P = proj._plan(Yc, amx=True)
+    K = torch.exp(-0.5 * proj.gamma * torch.cdist(Yc, proj.Y) ** 2)  # (n, N) in sorted centre order
+    for r in torch.unique(ref).tolist():
+        proj._ref_tables(r)
+    kept = torch.zeros_like(K, dtype=torch.bool)
+    for i, (row, rr, p) in enumerate(zip(near.tolist(), ref.tolist(), P.tolist())):
+        cols = torch.cat([torch.arange(int(proj.starts[k]), int(proj.starts[k + 1])) for k in proj._corder[rr].tolist()])
+        kept[row, cols[:p]] = True
+    mass = (K * ~kept) @ proj.A.abs()
+    assert float(mass.max()) <= proj.tol
+
+
+def test_amx_kernel_matches_torch():
+    """exp(U V^T) W with the AMX kernel, per-group prefixes, a partial last group, against float64."""
+    if not fpm.amx_kernel_available():
+        pytest.skip("no AMX-BF16 here")
+    g = torch.Generator().manual_seed(5)
+    U = ((torch.rand(77, 64, generator=g) - 0.5) * 0.6).float()
+    V = ((torch.rand(150, 64, generator=g) - 0.5) * 3).float()
+    W = torch.randn(3, 150, generator=g, dtype=torch.float64)
+    VB = fpm._amx_tiles(V)
+    Wp = torch.nn.functional.pad(W, (0, VB.shape[0] * 16 - 150)).contiguous()
+    gt = torch.tensor([VB.shape[0], 4, 2], dtype=torch.int64)   # groups of 32 rows: 160, 64, 32 centres
+    out = fpm._amx(fpm._amx_rows(U), VB, gt, Wp)
+    n = torch.tensor([150, 64, 32]).repeat_interleave(torch.tensor([32, 32, 13]))
+    K = torch.exp(U.double() @ V.double().T) * (torch.arange(150)[None, :] < n[:, None])
+    ref, scale = K @ W[:2].T, K @ W[:2].abs().T
+    err = (out - ref).abs() / scale
+    err32 = (torch.exp((U @ V.T).double()) * (torch.arange(150)[None, :] < n[:, None]) @ W[:2].T - ref).abs() / scale
+    assert out.shape == (77, 2)
+    assert float(err.max()) <= max(float(err32.max()), 1e-6)
+    with pytest.raises(ValueError, match="gtiles"):
+        fpm._amx(fpm._amx_rows(U), VB, gt[:2], Wp)
 
 
 def test_fused_kernel_matches_torch():
@@ -194,3 +257,12 @@ def test_projector_rejects_bad_input(proj):
         proj.project(torch.zeros(3, 59))
     with pytest.raises(ValueError):
         FastProjector(np.zeros((20, 4)), np.zeros(4), np.zeros((20, 2)), 1.0, tol=0.0)
+
+
+def test_amx_can_be_switched_off(monkeypatch):
+    """HANDOPT_AMX=0 leaves the AMX kernel out; the projector then runs the fused kernel."""
+    monkeypatch.setattr(fpm, "_AMX", None)
+    monkeypatch.setattr(fpm, "_AMX_TRIED", False)
+    monkeypatch.setenv("HANDOPT_AMX", "0")
+    assert fpm._load_amx() is None and not fpm.amx_kernel_available()
+    assert fpm.kernel_name() != "amx-bf16x3"

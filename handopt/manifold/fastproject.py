@@ -63,7 +63,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-__all__ = ["FastProjector", "native_kernel_available", "dense_project"]
+__all__ = ["FastProjector", "native_kernel_available", "amx_kernel_available", "kernel_name", "dense_project"]
 
 DEFAULT_TOL = 5e-5          # skipped mass per latent coordinate (rigorous part of the error)
 DEFAULT_MARGIN = 1e-4       # cell certification margin (the accuracy target)
@@ -71,7 +71,7 @@ DEFAULT_MARGIN = 1e-4       # cell certification margin (the accuracy target)
 # ---------------------------------------------------------------------------------------------
 # fused exp + float64 accumulate kernel
 # ---------------------------------------------------------------------------------------------
-_C_SOURCE = r"""
+_C_EXP = r"""
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -115,6 +115,9 @@ static inline float sexp(float x) {
     float s; memcpy(&s, &bits, 4);
     return p * s;
 }
+"""
+
+_C_SOURCE = _C_EXP + r"""
 /* out[i, 0..2] = sum_n exp(E[i, n]) * W[0..2, n]   (float32 exp, float64 products and sums) */
 void handopt_expacc(const float* E, int64_t ld, int64_t B, int64_t N, const double* W, int64_t ldw, double* out) {
     const double* w0 = W; const double* w1 = W + ldw; const double* w2 = W + 2 * ldw;
@@ -230,8 +233,214 @@ void handopt_fused(const float* U, int64_t B, int64_t K, const float* VT, int64_
 }
 """
 
+
+# AMX (Intel Advanced Matrix Extensions) variant of the fused kernel: the dot products run on the
+# tile unit in bfloat16 with float32 accumulation.  bfloat16 keeps 8 significant bits, so each
+# float32 operand is split into three bfloat16 parts (x = h + m + l, exact to 2^-24 |x|), stored
+# side by side (U3 = [Uh Um Ul], V3 = [Vh Vm Vl]), and the six products that matter are summed in
+# one float32 accumulator: hh + hm + mh + hl + lh + mm (the dropped ones are below 2^-24), so the
+# result is U . V to float32 accuracy (measured: closer to float64 than a float32 GEMM).
+_AMX_SOURCE = _C_EXP + r"""
+#include <unistd.h>
+#include <sys/syscall.h>
+typedef struct { uint8_t palette; uint8_t start_row; uint8_t reserved[14]; uint16_t colsb[16]; uint8_t rows[16]; } handopt_tilecfg;
+/* Ask Linux for the AMX tile state (once per process); 1 when granted. */
+int handopt_amx_init(void) {
+    return syscall(SYS_arch_prctl, 0x1023 /* ARCH_REQ_XCOMP_PERM */, 18 /* XFEATURE_XTILEDATA */) == 0;
+}
+static inline uint16_t bf16_rne(float x) {  /* float32 -> bfloat16, round to nearest even (finite x) */
+    uint32_t b; memcpy(&b, &x, 4);
+    b += 0x7FFFu + ((b >> 16) & 1u);
+    return (uint16_t)(b >> 16);
+}
+static inline float bf16_f(uint16_t h) { const uint32_t b = (uint32_t)h << 16; float x; memcpy(&x, &b, 4); return x; }
+/* Rows of the AMX kernel's U3 = [Uh Um Ul] for U = [gamma (y - R_ref), 1, 0 ...] (float32, width K >
+   D) and ss = |y - R_ref|^2, for the query rows rows[i] of Y (float64, row stride D). */
+void handopt_amx_rows(const double* Y, int64_t D, const int64_t* rows, int64_t n, const double* R,
+                      const int64_t* ref, double gamma, int64_t K, uint16_t* U3, double* ss) {
+    for (int64_t i = 0; i < n; ++i) {
+        const double* y = Y + rows[i] * D;
+        const double* r = R + ref[i] * D;
+        uint16_t* o = U3 + i * 3 * K;
+        double s = 0.0;
+        for (int64_t d = 0; d < K; ++d) {
+            float x = d == D ? 1.0f : 0.0f;
+            if (d < D) { const double u = y[d] - r[d]; s += u * u; x = (float)(gamma * u); }
+            const uint16_t h = bf16_rne(x);
+            const float rem = x - bf16_f(h);
+            const uint16_t m = bf16_rne(rem);
+            o[d] = h; o[K + d] = m; o[2 * K + d] = bf16_rne(rem - bf16_f(m));
+        }
+        ss[i] = s;
+    }
+}
+/* The fine plan of n queries against k clusters.  D2 (n, k) float32 = |y|^2 + |c|^2 - 2 y.c from
+   a GEMM, yy (n,) = |y|^2; cluster j is needed when D2 - (yy + c2_j) 1e-5 - 1e-6 (a lower bound
+   on the true squared distance, the rounding bound taken off) is below thresh2_j, i.e. when
+   D2 < thr_j + 1e-5 yy with thr_j = (thresh2_j + 1e-5 c2_j + 1e-6)(1 + 1e-6) (precomputed).  Per
+   row: ref = cref[argmin_j D2]; cnt = clusters needed; P = the end column, in ref's order (ends
+   (n_ref, k) int32), of the farthest needed cluster. */
+void handopt_amx_plan(const float* D2, int64_t n, int64_t k, const float* yy, const float* thr,
+                      const int64_t* cref, const int32_t* ends, int64_t* ref, int64_t* P, int64_t* cnt) {
+    for (int64_t i = 0; i < n; ++i) {
+        const float* d = D2 + i * k;
+        const __m512 lim = _mm512_set1_ps(1e-5f * yy[i]);
+        __m512 vmin = _mm512_set1_ps(3.0e38f);
+        int64_t j = 0;
+        for (; j + 16 <= k; j += 16) vmin = _mm512_min_ps(vmin, _mm512_loadu_ps(d + j));
+        float dmin = _mm512_reduce_min_ps(vmin);
+        for (; j < k; ++j) if (d[j] < dmin) dmin = d[j];
+        int64_t best = 0;
+        while (best < k - 1 && d[best] != dmin) ++best;
+        const int32_t* e = ends + cref[best] * k;
+        __m512i vp = _mm512_setzero_si512();
+        int64_t c = 0;
+        for (j = 0; j + 16 <= k; j += 16) {
+            const __mmask16 m = _mm512_cmp_ps_mask(_mm512_loadu_ps(d + j), _mm512_add_ps(_mm512_loadu_ps(thr + j), lim), _CMP_LT_OQ);
+            c += __builtin_popcount((unsigned)m);
+            vp = _mm512_mask_max_epi32(vp, m, vp, _mm512_loadu_si512((const void*)(e + j)));
+        }
+        int32_t p = _mm512_reduce_max_epi32(vp);
+        for (; j < k; ++j) if (d[j] < thr[j] + 1e-5f * yy[i]) { ++c; if (e[j] > p) p = e[j]; }
+        ref[i] = cref[best]; P[i] = p; cnt[i] = c;
+    }
+}
+/* exp without clamping: scalef gives 0 (not garbage) far below the float range; x <= 88. */
+static inline __m512 amx_exp16(__m512 x) {
+    __m512 k = _mm512_roundscale_ps(_mm512_mul_ps(x, _mm512_set1_ps(1.44269504088896341f)),
+                                    _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    __m512 r = _mm512_fnmadd_ps(k, _mm512_set1_ps(0.693359375f), x);
+    r = _mm512_fnmadd_ps(k, _mm512_set1_ps(-2.12194440e-4f), r);
+    __m512 p = _mm512_set1_ps(1.9875691500E-4f);
+    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.3981999507E-3f));
+    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(8.3334519073E-3f));
+    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(4.1665795894E-2f));
+    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.6666665459E-1f));
+    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(5.0000001201E-1f));
+    p = _mm512_fmadd_ps(p, _mm512_mul_ps(r, r), _mm512_add_ps(r, _mm512_set1_ps(1.0f)));
+    return _mm512_scalef_ps(p, k);
+}
+#define AMX_W_ARGS const __m512d a0, const __m512d a1, const __m512d a2, const __m512d a3, \
+    const __m512d b0, const __m512d b1, const __m512d b2, const __m512d b3
+#define AMX_W_PASS a0, a1, a2, a3, b0, b1, b2, b3
+#define AMX_W_LOAD(n) \
+    a0 = _mm512_loadu_pd(w0 + (n)); a1 = _mm512_loadu_pd(w0 + (n) + 8); a2 = _mm512_loadu_pd(w0 + (n) + 16); a3 = _mm512_loadu_pd(w0 + (n) + 24); \
+    b0 = _mm512_loadu_pd(w1 + (n)); b1 = _mm512_loadu_pd(w1 + (n) + 8); b2 = _mm512_loadu_pd(w1 + (n) + 16); b3 = _mm512_loadu_pd(w1 + (n) + 24);
+/* exp and float64 accumulation of rows q0..q1 of a stored 2 x 2 block of tiles (32 queries x 32
+   centres: cbuf[0..255] queries 0-15 x centres 0-15, +256 centres 16-31, +512/+768 queries 16-31). */
+static inline __attribute__((always_inline)) void amx_expacc(const float* cbuf, int q0, int q1, double* acc, AMX_W_ARGS) {
+    for (int q = q0; q < q1; ++q) {
+        const float* row = cbuf + (q < 16 ? q * 16 : 512 + (q - 16) * 16);
+        const __m512 e0 = amx_exp16(_mm512_load_ps(row));
+        const __m512 e1 = amx_exp16(_mm512_load_ps(row + 256));
+        const __m512d l0 = _mm512_cvtps_pd(_mm512_castps512_ps256(e0));
+        const __m512d h0 = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(e0), 1)));
+        const __m512d l1 = _mm512_cvtps_pd(_mm512_castps512_ps256(e1));
+        const __m512d h1 = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(e1), 1)));
+        double* ac = acc + q * 16;
+        __m512d s0 = _mm512_loadu_pd(ac), s1 = _mm512_loadu_pd(ac + 8);
+        s0 = _mm512_fmadd_pd(l0, a0, s0); s0 = _mm512_fmadd_pd(h0, a1, s0);
+        s0 = _mm512_fmadd_pd(l1, a2, s0); s0 = _mm512_fmadd_pd(h1, a3, s0);
+        s1 = _mm512_fmadd_pd(l0, b0, s1); s1 = _mm512_fmadd_pd(h0, b1, s1);
+        s1 = _mm512_fmadd_pd(l1, b2, s1); s1 = _mm512_fmadd_pd(h1, b3, s1);
+        _mm512_storeu_pd(ac, s0); _mm512_storeu_pd(ac + 8, s1);
+    }
+}
+/* out[i, 0..1] = sum_n exp(U[i] . V_n) W[0..1, n] over the first gtiles[i / 32] tiles of 16 centres.
+   U3 (B, 3K) bf16 rows [Uh Um Ul], K % 32 == 0; VB (ntiles, 3K/32, 16, 16, 2) bf16 with
+   [t][c][r][j][p] = V3[16 t + j][32 c + 2 r + p] for V3 = [Vh Vm Vl] (the tile unit's
+   pair-interleaved layout); gtiles: one even count per group of 32 rows; W (2, ldw) float64,
+   ldw >= 16 max(gtiles), zero where padded.  Blocks of 16 centre tiles outside (read from cache
+   by every group); per step 32 queries x 32 centres in four accumulator tiles, the query part
+   loaded once for all the centre parts it multiplies (36 tile loads per 48 products); software-pipelined: while the tiles
+   accumulate one step, the vector units exponentiate and accumulate the previous one.  A last
+   group of fewer than 32 rows is copied into a zero-padded buffer.  Returns 0, or 1 on bad
+   sizes, 2 when out of memory. */
+int handopt_amx(const uint16_t* U3, int64_t B, int64_t K3, const uint16_t* VB, const int64_t* gtiles,
+                const double* W, int64_t ldw, double* out) {
+    if (B <= 0 || K3 % 96 || K3 <= 0) return 1;
+    const int64_t ng = (B + 31) / 32;
+    int64_t maxt = 0;
+    for (int64_t g = 0; g < ng; ++g) {
+        if (gtiles[g] < 0 || gtiles[g] % 2) return 1;
+        if (gtiles[g] > maxt) maxt = gtiles[g];
+    }
+    if (ldw < 16 * maxt) return 1;
+    double* acc = (double*)calloc((size_t)ng * 32 * 16, sizeof(double));
+    uint16_t* tail = NULL;
+    if (acc == NULL) return 2;
+    if (B % 32) {
+        tail = (uint16_t*)calloc((size_t)32 * K3, sizeof(uint16_t));
+        if (tail == NULL) { free(acc); return 2; }
+        memcpy(tail, U3 + (ng - 1) * 32 * K3, (size_t)(B % 32) * K3 * sizeof(uint16_t));
+    }
+    handopt_tilecfg cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.palette = 1;
+    for (int i = 0; i < 8; ++i) { cfg.colsb[i] = 64; cfg.rows[i] = 16; }
+    _tile_loadconfig(&cfg);
+    const int64_t nk = K3 / 32;      /* 32-wide chunks of U3 / V3 */
+    const int64_t np = nk / 3;       /* chunks per part */
+    /* products (query part, centre part): hh hm hl, mh mm, lh; each query chunk loaded once */
+    const int64_t nsteps = 6 * np;
+    const int64_t TB = 16;
+    const double* w0 = W; const double* w1 = W + ldw;
+    float cbuf[4 * 256] __attribute__((aligned(64)));
+    for (int64_t tb = 0; tb < maxt; tb += TB) {
+        for (int64_t g = 0; g < ng; ++g) {
+            const int64_t te = tb + TB < gtiles[g] ? tb + TB : gtiles[g];
+            if (te <= tb) continue;
+            const uint16_t* ua = (tail != NULL && g == ng - 1) ? tail : U3 + g * 32 * K3;
+            const uint16_t* ub = ua + 16 * K3;
+            double* ac = acc + g * 32 * 16;
+            int prev = 0;  /* a block of products waits in cbuf */
+            __m512d a0, a1, a2, a3, b0, b1, b2, b3;
+            a0 = a1 = a2 = a3 = b0 = b1 = b2 = b3 = _mm512_setzero_pd();
+            for (int64_t t = tb; t < te; t += 2) {
+                const uint16_t* va = VB + t * nk * 512;
+                const uint16_t* vb = va + nk * 512;
+                _tile_zero(0); _tile_zero(1); _tile_zero(2); _tile_zero(3);
+                int64_t step = 0;
+                for (int pa = 0; pa < 3; ++pa) {
+                    for (int64_t h = 0; h < np; ++h) {
+                        const int64_t ca = pa * np + h;
+                        _tile_loadd(4, ua + 32 * ca, K3 * 2);
+                        _tile_loadd(5, ub + 32 * ca, K3 * 2);
+                        for (int pb = 0; pb < 3 - pa; ++pb, ++step) {
+                            const int64_t cb = pb * np + h;
+                            _tile_loadd(6, va + 512 * cb, 64);
+                            _tile_loadd(7, vb + 512 * cb, 64);
+                            _tile_dpbf16ps(0, 4, 6);
+                            _tile_dpbf16ps(1, 4, 7);
+                            _tile_dpbf16ps(2, 5, 6);
+                            _tile_dpbf16ps(3, 5, 7);
+                            if (prev) amx_expacc(cbuf, (int)(step * 32 / nsteps), (int)((step + 1) * 32 / nsteps), ac, AMX_W_PASS);
+                        }
+                    }
+                }
+                _tile_stored(0, cbuf, 64); _tile_stored(1, cbuf + 256, 64);
+                _tile_stored(2, cbuf + 512, 64); _tile_stored(3, cbuf + 768, 64);
+                prev = 1;
+                AMX_W_LOAD(t * 16)
+            }
+            amx_expacc(cbuf, 0, 32, ac, AMX_W_PASS);
+        }
+    }
+    _tile_release();
+    for (int64_t i = 0; i < B; ++i)
+        for (int k = 0; k < 2; ++k) out[2 * i + k] = _mm512_reduce_add_pd(_mm512_loadu_pd(acc + i * 16 + 8 * k));
+    free(acc);
+    free(tail);
+    return 0;
+}
+"""
+
 _LIB = None
 _FUSED = None
+_AMX = None
+_AMX_ROWS = None
+_AMX_PLAN = None
+_AMX_TRIED = False
 _LIB_TRIED = False
 _LIB_LOCK = threading.Lock()
 _POOL: ThreadPoolExecutor | None = None
@@ -250,50 +459,103 @@ def _cache_dir() -> Path:
     return Path(base) / "handopt"
 
 
+def _compile(source: str, stem: str, extra_flags: tuple = ()):
+    """ctypes handle of ``source`` built into a shared library (cached per source, compiler and
+    CPU), or None when no compiler works."""
+    cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
+    if not cc:
+        return None
+    flags = ["-O3", "-march=native", *extra_flags, "-shared", "-fPIC"]
+    key = hashlib.sha256((source + cc + " ".join(flags) + _cpu_key()).encode()).hexdigest()[:16]
+    for d in (_cache_dir(), Path(tempfile.gettempdir()) / "handopt-cache"):
+        so = d / f"{stem}-{key}.so"
+        try:
+            if not so.exists():
+                d.mkdir(parents=True, exist_ok=True)
+                with tempfile.TemporaryDirectory(dir=d) as tmp:
+                    src = Path(tmp) / f"{stem}.c"
+                    src.write_text(source)
+                    out = Path(tmp) / f"{stem}.so"
+                    subprocess.run([cc, *flags, "-o", str(out), str(src)], check=True,
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120)
+                    os.replace(out, so)
+            return ctypes.CDLL(str(so))
+        except (OSError, subprocess.SubprocessError):
+            continue
+    return None
+
+
+_KERNEL_ARGS = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_int64,
+                ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p]
+
+
 def _load_native():
     """The compiled kernel (ctypes), or None when disabled (HANDOPT_NATIVE=0) or no compiler works."""
-    global _LIB, _LIB_TRIED
+    global _LIB, _LIB_TRIED, _FUSED
     with _LIB_LOCK:
         if _LIB_TRIED:
             return _LIB
         _LIB_TRIED = True
         if os.environ.get("HANDOPT_NATIVE", "1") == "0":
             return None
-        cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
-        if not cc:
+        lib = _compile(_C_SOURCE, "expacc")
+        if lib is None:
             return None
-        flags = ["-O3", "-march=native", "-shared", "-fPIC"]
-        key = hashlib.sha256((_C_SOURCE + cc + " ".join(flags) + _cpu_key()).encode()).hexdigest()[:16]
-        for d in (_cache_dir(), Path(tempfile.gettempdir()) / "handopt-cache"):
-            so = d / f"expacc-{key}.so"
-            try:
-                if not so.exists():
-                    d.mkdir(parents=True, exist_ok=True)
-                    with tempfile.TemporaryDirectory(dir=d) as tmp:
-                        src = Path(tmp) / "expacc.c"
-                        src.write_text(_C_SOURCE)
-                        out = Path(tmp) / "expacc.so"
-                        subprocess.run([cc, *flags, "-o", str(out), str(src)], check=True,
-                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120)
-                        os.replace(out, so)
-                lib = ctypes.CDLL(str(so))
-                fn = lib.handopt_expacc
-                fn.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_int64,
-                               ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p]
-                fn.restype = None
-                fused = lib.handopt_fused
-                fused.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_int64,
-                                  ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p]
-                fused.restype = None
-                if not (_self_test(fn) and _self_test_fused(fused)):
-                    return None
-                _LIB = fn
-                global _FUSED
-                _FUSED = fused
-                return _LIB
-            except (OSError, subprocess.SubprocessError):
-                continue
+        fn = lib.handopt_expacc
+        fn.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_int64,
+                       ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p]
+        fn.restype = None
+        fused = lib.handopt_fused
+        fused.argtypes = _KERNEL_ARGS
+        fused.restype = None
+        if not (_self_test(fn) and _self_test_fused(fused)):
+            return None
+        _LIB, _FUSED = fn, fused
+        return _LIB
+
+
+def _cpu_flags() -> set:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("flags"):
+                return set(line.split(":", 1)[1].split())
+    except OSError:
+        pass
+    return set()
+
+
+def _load_amx():
+    """The AMX kernel (ctypes), or None: not an x86-64 Linux CPU with AMX-BF16, the kernel refuses
+    the tile state, no compiler takes the AMX flags, the self-test fails, or disabled
+    (HANDOPT_NATIVE=0 or HANDOPT_AMX=0)."""
+    global _AMX, _AMX_TRIED
+    with _LIB_LOCK:
+        if _AMX_TRIED:
+            return _AMX
+        _AMX_TRIED = True
+    if (os.environ.get("HANDOPT_NATIVE", "1") == "0" or os.environ.get("HANDOPT_AMX", "1") == "0"
+            or platform.system() != "Linux" or platform.machine() not in ("x86_64", "AMD64")
+            or not {"amx_bf16", "amx_tile", "avx512f"} <= _cpu_flags()):
         return None
+    with _LIB_LOCK:
+        lib = _compile(_AMX_SOURCE, "amx", ("-mamx-tile", "-mamx-bf16"))
+        if lib is None or lib.handopt_amx_init() != 1:
+            return None
+        fn = lib.handopt_amx
+        fn.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
+                       ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p]
+        fn.restype = ctypes.c_int
+        if not _self_test_amx(fn):
+            return None
+        global _AMX_ROWS, _AMX_PLAN
+        _AMX_ROWS, _AMX_PLAN = lib.handopt_amx_rows, lib.handopt_amx_plan
+        _AMX_ROWS.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p,
+                              ctypes.c_void_p, ctypes.c_double, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p]
+        _AMX_PLAN.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
+                              ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
+        _AMX_ROWS.restype = _AMX_PLAN.restype = None
+        _AMX = fn
+        return _AMX
 
 
 def _self_test(fn) -> bool:
@@ -332,6 +594,81 @@ def _self_test_fused(fn) -> bool:
     fn(U.data_ptr(), 7, 64, VT.data_ptr(), 3, W.data_ptr(), 48, out.data_ptr())
     ref = torch.exp((U.double() @ V.double().T)) @ W[:, :37].T
     return bool(torch.allclose(out, ref, rtol=1e-5, atol=1e-9))
+
+
+def _bf16x3(X: torch.Tensor):
+    """float32 X = h + m + l in bfloat16 (each part rounds the remainder of the previous)."""
+    h = X.bfloat16()
+    r = X - h.float()
+    m = r.bfloat16()
+    return h, m, (r - m.float()).bfloat16()
+
+
+def _amx_rows(U: torch.Tensor) -> torch.Tensor:
+    """(B, K) float32 queries -> (B, 3K) bfloat16 ``[Uh Um Ul]``."""
+    return torch.cat(_bf16x3(U), 1).contiguous()
+
+
+def _amx_tiles(V: torch.Tensor) -> torch.Tensor:
+    """(N, K) float32 centres -> (ntiles, 3K/32, 16, 16, 2) bfloat16 tiles of ``[Vh Vm Vl]`` in the
+    tile unit's pair-interleaved layout, ntiles even (zero-padded centres)."""
+    V3 = torch.cat(_bf16x3(torch.nn.functional.pad(V, (0, 0, 0, (-V.shape[0]) % 32))), 1)
+    nt, K3 = V3.shape[0] // 16, V3.shape[1]
+    return V3.reshape(nt, 16, K3 // 32, 16, 2).permute(0, 2, 3, 1, 4).contiguous()
+
+
+def _amx(U3: torch.Tensor, VB: torch.Tensor, gtiles: torch.Tensor, W: torch.Tensor) -> torch.Tensor:
+    """(B, 2) float64: row i = sum over the first ``16 gtiles[i // 32]`` centres of
+    exp(U_i . V_n) W[:2, n], for ``U3 = _amx_rows(U)`` (B rows), VB from :func:`_amx_tiles`,
+    ``gtiles`` (ceil(B / 32),) int64 even tile counts, W zero-padded to VB's tiles."""
+    B = U3.shape[0]
+    gtiles = gtiles.to(torch.int64).contiguous()
+    if gtiles.numel() != -(-B // 32) or (B and int(gtiles.max()) > VB.shape[0]):
+        raise ValueError("gtiles: expected one tile count per 32 rows, at most the tables' tiles")
+    out = torch.empty(B, 2, dtype=torch.float64)
+    if B == 0:
+        return out
+    rc = _AMX(U3.data_ptr(), B, U3.shape[1], VB.data_ptr(), gtiles.data_ptr(), W.data_ptr(), W.shape[1],
+              out.data_ptr())
+    if rc != 0:
+        raise MemoryError("the AMX projection kernel could not allocate its accumulators") if rc == 2 else \
+            RuntimeError(f"the AMX projection kernel refused its arguments (code {rc})")
+    return out
+
+
+def _self_test_amx(fn) -> bool:
+    global _AMX
+    g = torch.Generator().manual_seed(2)
+    U = (torch.rand(40, 64, generator=g) - 0.5).float()
+    V = (torch.rand(70, 64, generator=g) - 0.5).float() * 4
+    VB = _amx_tiles(V)
+    W = torch.nn.functional.pad(torch.randn(3, 70, generator=g, dtype=torch.float64), (0, VB.shape[0] * 16 - 70))
+    saved, _AMX = _AMX, fn
+    try:
+        gt = torch.tensor([VB.shape[0], 2], dtype=torch.int64)  # rows 32-39 see only 32 centres
+        out = _amx(_amx_rows(U), VB, gt, W)
+    except (RuntimeError, MemoryError):
+        return False
+    finally:
+        _AMX = saved
+    K = torch.exp(U.double() @ V.double().T)
+    K[32:, 32:] = 0.0
+    err = (out - K @ W[:2, :70].T).abs() / (K @ W[:2, :70].abs().T)
+    return bool(torch.isfinite(out).all()) and float(err.max()) <= 1e-6
+
+
+def amx_kernel_available() -> bool:
+    return _load_amx() is not None
+
+
+def kernel_name() -> str:
+    """Which projection kernel runs here: ``amx-bf16x3``, ``avx512-fused`` (or ``fused`` without
+    AVX-512), ``gemm+expacc`` or ``torch``."""
+    if amx_kernel_available():
+        return "amx-bf16x3"
+    if fused_kernel_available():
+        return "avx512-fused" if "avx512f" in _cpu_flags() else "fused"
+    return "gemm+expacc" if native_kernel_available() else "torch"
 
 
 def fused_kernel_available() -> bool:
@@ -428,7 +765,7 @@ class FastProjector:
     parallel_blocks = False
 
     def __init__(self, Y_train, y_mean, A, gamma: float, n_clusters: int = 128, tol: float = DEFAULT_TOL,
-                 block: int = 128, chunk: int = 32768, n_refs: int = 32, split_power: float = 0.5, seed: int = 0,
+                 block: int = 128, chunk: int = 32768, n_refs: int = 4, split_power: float = 0.5, seed: int = 0,
                  native: bool | None = None):
         if not (tol > 0 and math.isfinite(tol)):
             raise ValueError(f"tol: expected a finite value > 0, got {tol!r}")
@@ -444,6 +781,8 @@ class FastProjector:
         self.gamma = float(gamma)
         self.tol = float(tol)
         self.block = int(block)
+        if self.block <= 0 or self.block % 32:
+            raise ValueError(f"block: expected a positive multiple of 32 queries, got {block!r}")
         self.chunk = int(chunk)
         self.native = (os.environ.get("HANDOPT_NATIVE", "1") != "0") if native is None else bool(native)
         k = int(max(1, min(n_clusters, N // 8 if N >= 16 else 1)))
@@ -495,6 +834,16 @@ class FastProjector:
         self.mass32 = (self.mass * (1 + 1e-6)).float()
         self.thresh2_32 = (self.thresh2 * (1 + 1e-6)).float()
         self._ref_cache: dict[int, tuple] = {}
+        # per reference: the clusters ordered by their lower-bound distance from it, and the end
+        # column of each cluster in that order
+        sizes = self.starts[1:] - self.starts[:-1]
+        self._corder = [torch.argsort((C - self.R[r]).norm(dim=1) - self.r, stable=True) for r in range(self.R.shape[0])]
+        self._ends = torch.zeros(self.R.shape[0], k, dtype=torch.long)
+        for r, co in enumerate(self._corder):
+            self._ends[r, co] = sizes[co].cumsum(0)
+        self._ends32 = self._ends.to(torch.int32).contiguous()
+        # the AMX plan's per-cluster limit (see handopt_amx_plan): the same bound, rearranged
+        self._thr_amx = ((self.thresh2_32.double() + 1e-5 * self.C2_32.double() + 1e-6) * (1 + 1e-6)).float().contiguous()
         self._pad = (-(D + 1)) % 16
         self.stats = {}
 
@@ -504,8 +853,9 @@ class FastProjector:
         return cls(sd["Y_train"], sd["y_mean"], sd["A"], sd["gamma_bc"], **kw)
 
     # -- bounds ---------------------------------------------------------------------------
-    def _plan(self, Yc: torch.Tensor):
-        """(near rows, their D2 to the centres (n_near, k), their need mask (n_near, k)).
+    def _plan(self, Yc: torch.Tensor, amx: bool = False):
+        """(near rows, their D2 to the centres (n_near, k), their need mask (n_near, k)); with
+        ``amx``, (near rows, their reference, their prefix end) from :meth:`_plan_amx`.
 
         Cluster k is skipped for a query when ``D_k - r_k >= L_k``; the radii ``L_k`` share
         ``tol`` between the clusters (``sum_k m_k exp(-gamma/2 L_k^2) = tol``), so the skipped
@@ -525,6 +875,8 @@ class FastProjector:
             return cand, None, None
         yc = yy.index_select(0, cand)
         D2 = torch.addmm(self.C2_32[None, :], Y32.index_select(0, cand), self.C32.T, alpha=-2.0).add_(yc)
+        if amx:
+            return self._plan_amx(cand, D2, yc)
         D2.sub_(self._delta(yc, self.C2_32)).clamp_min_(0.0)  # a lower bound on the true D2
         need = D2 < self.thresh2_32
         cnt = need.sum(1)
@@ -537,44 +889,65 @@ class FastProjector:
         keep = (cnt > 0).nonzero().squeeze(1)
         return cand[keep], D2.index_select(0, keep), need.index_select(0, keep)
 
+    def _plan_amx(self, cand, D2, yc):
+        """The fine plan in one compiled pass over D2 (same bounds as :meth:`_plan`)."""
+        n = cand.numel()
+        ref, P, cnt = (torch.empty(n, dtype=torch.int64) for _ in range(3))
+        D2, yc = D2.contiguous(), yc.reshape(-1).contiguous()
+        _AMX_PLAN(D2.data_ptr(), n, self.n_clusters, yc.data_ptr(), self._thr_amx.data_ptr(),
+                  self.cluster_ref.data_ptr(), self._ends32.data_ptr(), ref.data_ptr(), P.data_ptr(), cnt.data_ptr())
+        few = ((cnt > 0) & (cnt <= max(1, self.n_clusters // 4))).nonzero().squeeze(1)
+        if few.numel():
+            Df = D2.index_select(0, few).sub_(self._delta(yc.index_select(0, few)[:, None], self.C2_32)).clamp_min_(0.0)
+            lb = (Df.sqrt_() - self.r32).clamp_min_(0.0)
+            total = lb.square_().mul_(-0.5 * self.gamma).exp_().mul_(self.mass32).sum(1)
+            cnt[few[total <= self.tol * (1 - 1e-5)]] = 0
+        keep = (cnt > 0).nonzero().squeeze(1)
+        return cand[keep], ref[keep], P[keep]
+
     @staticmethod
     def _delta(yy: torch.Tensor, cc: torch.Tensor) -> torch.Tensor:
         """Bound on the float32 rounding of ``|y|^2 + |c|^2 - 2 y.c`` (62-term GEMM, generous)."""
         return (yy + cc[None, :]).mul_(1e-5).add_(1e-6)
 
     def _ref_tables(self, ref: int):
-        """(V, W, end) for reference point ``ref``, cached.
+        """(V, W, end, VT, Wp, VB) for reference point ``ref``, cached.
 
         The clusters are ordered by their lower-bound distance from the reference, so that the
         clusters a block of queries near it needs form (nearly) a prefix: ``V`` (N, D+1) float32
         holds ``[v_n, -gamma/2 |v_n|^2]`` with ``v_n = y_n - R_ref`` in that order, ``W`` (3, N)
-        the weights ``[a_n1, a_n2, max_j |a_nj|]``, ``end[k]`` the end column of cluster k.
+        the weights ``[a_n1, a_n2, max_j |a_nj|]``, ``end[k]`` the end column of cluster k; ``VT``
+        V in the fused kernel's tiles, ``VB`` in the AMX kernel's (None without it), ``Wp`` W
+        zero-padded to whole tiles.
         """
         t = self._ref_cache.get(ref)
+        amx = self.native and _load_amx() is not None
+        if t is not None and amx and t[5] is None:  # built for another kernel: add the AMX tiles
+            VB = _amx_tiles(t[0])
+            t = (*t[:4], torch.nn.functional.pad(t[1], (0, VB.shape[0] * 16 - t[1].shape[1])).contiguous(), VB)
+            self._ref_cache[ref] = t
         if t is None:
             Rr = self.R[ref]
-            corder = torch.argsort((self.C - Rr).norm(dim=1) - self.r, stable=True)
-            sizes = self.starts[1:] - self.starts[:-1]
+            corder = self._corder[ref]
             cols = torch.cat([torch.arange(int(self.starts[k]), int(self.starts[k + 1])) for k in corder.tolist()])
-            end = torch.empty(self.n_clusters, dtype=torch.long)
-            end[corder] = sizes[corder].cumsum(0)
+            end = self._ends[ref]
             v = self.Y[cols] - Rr
             V = torch.cat([v, -0.5 * self.gamma * (v * v).sum(1, keepdim=True)], 1).float()
             V = torch.nn.functional.pad(V, (0, self._pad)).contiguous()  # zero columns: GEMM-friendly width
             W = self.W[:, cols].contiguous()
+            VB = _amx_tiles(V) if amx else None                        # AMX layout (bf16 x 3)
             VT = _tiles(V)                                             # fused-kernel layout
-            Wp = torch.nn.functional.pad(W, (0, VT.shape[0] * 16 - W.shape[1])).contiguous()
-            t = (V, W, end, VT, Wp)
+            ntiles = VB.shape[0] if amx else VT.shape[0]
+            Wp = torch.nn.functional.pad(W, (0, ntiles * 16 - W.shape[1])).contiguous()
+            t = (V, W, end, VT, Wp, VB)
             self._ref_cache[ref] = t
         return t
 
     # -- projection -----------------------------------------------------------------------
     def project(self, Y, return_bound: bool = False):
-        """Latent points (M, 2) float64; with ``return_bound`` also (skipped (M,), near mass (M,)).
-
-        ``skipped`` bounds the omitted sum per coordinate (``tol`` for every query, 0 where
-        nothing was skipped is not tracked); ``near mass`` is ``sum |a_n| K_n`` over the
-        evaluated centres, the scale of the float rounding.
+        """Latent points (M, 2) float64; with ``return_bound`` also ``skipped`` (M,), a bound on the
+        omitted sum per coordinate (``tol`` for every query: where nothing was skipped it is not
+        tracked).
         """
         Y = torch.as_tensor(Y, dtype=torch.float64)
         if Y.ndim != 2 or Y.shape[1] != self.D:
@@ -591,10 +964,13 @@ class FastProjector:
         self.stats = {"n": M, "n_near": n_near, "pairs_per_pose": pairs / max(M, 1),
                       "pairs_per_near_pose": pairs / max(n_near, 1)}
         if return_bound:
-            return X[:, :2].contiguous(), torch.full((M,), self.tol, dtype=torch.float64), X[:, 2].contiguous()
+            return X[:, :2].contiguous(), torch.full((M,), self.tol, dtype=torch.float64)
         return X[:, :2].contiguous()
 
     def _project_chunk(self, Yc: torch.Tensor, out: torch.Tensor):
+        if self.native and _load_amx() is not None:
+            near, ref, Pi = self._plan(Yc, amx=True)
+            return self._project_chunk_amx(Yc, out, near, ref, Pi) if near.numel() else (0, 0)
         near, D2, need_near = self._plan(Yc)
         if near.numel() == 0:
             return 0, 0
@@ -610,7 +986,7 @@ class FastProjector:
         seg = [0] + change + [rows_all.numel()]
         for a, b in zip(seg[:-1], seg[1:]):
             ref = int(ref_all[a])
-            V, W, end, VT, Wp = self._ref_tables(ref)
+            V, W, end, VT, Wp, VB = self._ref_tables(ref)
             rows_g = rows_all[a:b]
             u = Yc.index_select(0, rows_g) - self.R[ref]
             U = torch.cat([(g * u).float(), torch.ones(rows_g.numel(), 1), torch.zeros(rows_g.numel(), self._pad)], 1)
@@ -622,24 +998,77 @@ class FastProjector:
             po = torch.argsort(Pi, stable=True)
             rows_g, Pi, u, fac = rows_g[po], Pi[po], u[po], fac[po]
             U = U[po]
+            U3 = _amx_rows(U) if VB is not None else None  # split once per group, rows padded to 32
             for s in range(0, rows_g.numel(), self.block):
                 e = min(rows_g.numel(), s + self.block)
                 P = int(Pi[e - 1])
                 if P == 0:
                     continue
-                tasks.append((U[s:e], V, W, P, rows_g[s:e], fac[s:e], VT, Wp))
+                u3 = None if U3 is None else U3[s:s + (e - s + 31) // 32 * 32]
+                tasks.append((U[s:e], V, W, P, rows_g[s:e], fac[s:e], VT, Wp, VB, u3))
                 pairs += (e - s) * P
         self._run_blocks(tasks, out)
         return pairs, int(near.numel())
+
+    def _project_chunk_amx(self, Yc, out, near, ref, Pi):
+        """The AMX path: rows sorted by (reference, prefix), their kernel inputs built in one
+        compiled pass, then one kernel call per (reference, share of a worker thread), each group
+        of 32 queries with its own prefix of centres."""
+        for r in torch.unique(ref).tolist():
+            self._ref_tables(r)
+        o = torch.argsort(ref * (self.N + 1) + Pi, stable=True)  # by reference, then prefix
+        rows, ref, Pi = near[o].contiguous(), ref[o].contiguous(), Pi[o]
+        n = rows.numel()
+        Kw = self.D + 1 + self._pad
+        U3 = torch.empty(n, 3 * Kw, dtype=torch.bfloat16)
+        ss = torch.empty(n, dtype=torch.float64)
+        Yc = Yc.contiguous()
+        _AMX_ROWS(Yc.data_ptr(), self.D, rows.data_ptr(), n, self.R.data_ptr(), ref.data_ptr(), self.gamma, Kw,
+                  U3.data_ptr(), ss.data_ptr())
+        fac = ss.mul_(-0.5 * self.gamma).exp_()
+        change = (torch.nonzero(ref[1:] != ref[:-1]).squeeze(1) + 1).tolist()
+        seg = [0] + change + [n]
+        threads = max(1, torch.get_num_threads())
+        tasks, pairs = [], 0
+        for a, b in zip(seg[:-1], seg[1:]):
+            VB, Wp = self._ref_cache[int(ref[a])][5], self._ref_cache[int(ref[a])][4]
+            ng = -(-(b - a) // 32)
+            Pg = torch.nn.functional.pad(Pi[a:b], (0, ng * 32 - (b - a))).reshape(ng, 32).max(1).values
+            gt = (Pg + 31) // 32 * 2                                  # even tile counts
+            pairs += int((torch.clamp(b - a - 32 * torch.arange(ng), max=32) * gt).sum()) * 16
+            # split the groups between the threads by work (tiles x rows)
+            cw = torch.cumsum(gt, 0).double()
+            cuts = [0] + [int(torch.searchsorted(cw, cw[-1] * k / threads)) for k in range(1, threads)] + [ng]
+            for c0, c1 in zip(cuts[:-1], cuts[1:]):
+                if c1 > c0:
+                    r0, r1 = a + 32 * c0, min(b, a + 32 * c1)
+                    tasks.append((r0, r1, VB, gt[c0:c1], Wp))
+        res = torch.empty(n, 2, dtype=torch.float64)
+
+        def run(t):
+            r0, r1, VB, gt, Wp = t
+            res[r0:r1] = _amx(U3[r0:r1], VB, gt, Wp)
+
+        if threads <= 1 or len(tasks) < 2:
+            for t in tasks:
+                run(t)
+        else:
+            for _ in _pool().map(run, tasks):
+                pass
+        out[rows, :2] = res.mul_(fac[:, None])
+        return pairs, n
 
     def _run_blocks(self, tasks, out: torch.Tensor) -> None:
         """Evaluate the blocks.  With the fused kernel (exp(U V^T) W in one pass, no exponent
         matrix in memory), blocks run in ``torch.get_num_threads()`` worker threads (the kernel
         releases the GIL).  Otherwise a GEMM then the exp-accumulate kernel (or torch) per block."""
         threads = torch.get_num_threads()
-        if self.native and fused_kernel_available():
+        amx = self.native and _load_amx() is not None
+        if amx or (self.native and fused_kernel_available()):
             def fused(t):
-                U, _, _, P, rows, fac, VT, Wp = t
+                U, _, _, P, rows, fac, VT, Wp, VB, U3 = t
+                if U3 is not None and amx:
+                    return rows, _amx(U3, U.shape[0], VB, -(-P // 16), Wp).mul_(fac)
                 return rows, _fused(U, VT, -(-P // 16), Wp).mul_(fac)
 
             results = map(fused, tasks) if threads <= 1 or len(tasks) < 2 else _pool().map(fused, tasks)
@@ -673,7 +1102,7 @@ class FastProjector:
         are recomputed with the dense float64 projection, so the cells equal the dense ones
         whenever the fast projection's error is below ``margin``.
         """
-        X, skipped, _ = self.project(Y, return_bound=True)
+        X, skipped = self.project(Y, return_bound=True)
         o = torch.as_tensor(grid.origin, dtype=torch.float64)
         w = torch.as_tensor(grid.cell, dtype=torch.float64)
         f = (X - o) / w
