@@ -241,6 +241,7 @@ void handopt_fused(const float* U, int64_t B, int64_t K, const float* VT, int64_
 # one float32 accumulator: hh + hm + mh + hl + lh + mm (the dropped ones are below 2^-24), so the
 # result is U . V to float32 accuracy (measured: closer to float64 than a float32 GEMM).
 _AMX_SOURCE = _C_EXP + r"""
+#include <math.h>
 #include <unistd.h>
 #include <sys/syscall.h>
 typedef struct { uint8_t palette; uint8_t start_row; uint8_t reserved[14]; uint16_t colsb[16]; uint8_t rows[16]; } handopt_tilecfg;
@@ -279,9 +280,12 @@ void handopt_amx_rows(const double* Y, int64_t D, const int64_t* rows, int64_t n
    on the true squared distance, the rounding bound taken off) is below thresh2_j, i.e. when
    D2 < thr_j + 1e-5 yy with thr_j = (thresh2_j + 1e-5 c2_j + 1e-6)(1 + 1e-6) (precomputed).  Per
    row: ref = cref[argmin_j D2]; cnt = clusters needed; P = the end column, in ref's order (ends
-   (n_ref, k) int32), of the farthest needed cluster. */
+   (n_ref, k) int32), of the farthest needed cluster.  A row needing at most few clusters is
+   dropped (cnt = 0) when the bound summed over all clusters, sum_j mass_j exp(-gamma/2
+   max(0, sqrt(lb_j) - r_j)^2) with lb_j = max(0, D2 - (yy + c2_j) 1e-5 - 1e-6), is at most tolf. */
 void handopt_amx_plan(const float* D2, int64_t n, int64_t k, const float* yy, const float* thr,
-                      const int64_t* cref, const int32_t* ends, int64_t* ref, int64_t* P, int64_t* cnt) {
+                      const int64_t* cref, const int32_t* ends, int64_t* ref, int64_t* P, int64_t* cnt,
+                      const float* c2, const float* rad, const float* mass, float gamma, float tolf, int64_t few) {
     for (int64_t i = 0; i < n; ++i) {
         const float* d = D2 + i * k;
         const __m512 lim = _mm512_set1_ps(1e-5f * yy[i]);
@@ -302,6 +306,16 @@ void handopt_amx_plan(const float* D2, int64_t n, int64_t k, const float* yy, co
         }
         int32_t p = _mm512_reduce_max_epi32(vp);
         for (; j < k; ++j) if (d[j] < thr[j] + 1e-5f * yy[i]) { ++c; if (e[j] > p) p = e[j]; }
+        if (c > 0 && c <= few) {
+            double total = 0.0;
+            for (j = 0; j < k; ++j) {
+                float lb = d[j] - ((yy[i] + c2[j]) * 1e-5f + 1e-6f);
+                lb = lb > 0.0f ? sqrtf(lb) - rad[j] : -rad[j];
+                lb = lb > 0.0f ? lb : 0.0f;
+                total += (double)mass[j] * exp(-0.5 * (double)gamma * (double)lb * (double)lb);
+            }
+            if (total * (1.0 + 1e-6) <= (double)tolf) c = 0;
+        }
         ref[i] = cref[best]; P[i] = p; cnt[i] = c;
     }
 }
@@ -459,14 +473,14 @@ def _cache_dir() -> Path:
     return Path(base) / "handopt"
 
 
-def _compile(source: str, stem: str, extra_flags: tuple = ()):
+def _compile(source: str, stem: str, extra_flags: tuple = (), libs: tuple = ()):
     """ctypes handle of ``source`` built into a shared library (cached per source, compiler and
     CPU), or None when no compiler works."""
     cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc") or shutil.which("clang")
     if not cc:
         return None
     flags = ["-O3", "-march=native", *extra_flags, "-shared", "-fPIC"]
-    key = hashlib.sha256((source + cc + " ".join(flags) + _cpu_key()).encode()).hexdigest()[:16]
+    key = hashlib.sha256((source + cc + " ".join(flags + list(libs)) + _cpu_key()).encode()).hexdigest()[:16]
     for d in (_cache_dir(), Path(tempfile.gettempdir()) / "handopt-cache"):
         so = d / f"{stem}-{key}.so"
         try:
@@ -476,7 +490,7 @@ def _compile(source: str, stem: str, extra_flags: tuple = ()):
                     src = Path(tmp) / f"{stem}.c"
                     src.write_text(source)
                     out = Path(tmp) / f"{stem}.so"
-                    subprocess.run([cc, *flags, "-o", str(out), str(src)], check=True,
+                    subprocess.run([cc, *flags, "-o", str(out), str(src), *libs], check=True,
                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120)
                     os.replace(out, so)
             return ctypes.CDLL(str(so))
@@ -538,7 +552,7 @@ def _load_amx():
             or not {"amx_bf16", "amx_tile", "avx512f"} <= _cpu_flags()):
         return None
     with _LIB_LOCK:
-        lib = _compile(_AMX_SOURCE, "amx", ("-mamx-tile", "-mamx-bf16"))
+        lib = _compile(_AMX_SOURCE, "amx", ("-mamx-tile", "-mamx-bf16"), ("-lm",))
         if lib is None or lib.handopt_amx_init() != 1:
             return None
         fn = lib.handopt_amx
@@ -552,7 +566,9 @@ def _load_amx():
         _AMX_ROWS.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p,
                               ctypes.c_void_p, ctypes.c_double, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p]
         _AMX_PLAN.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
-                              ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
+                              ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p,
+                              ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_float, ctypes.c_float,
+                              ctypes.c_int64]
         _AMX_ROWS.restype = _AMX_PLAN.restype = None
         _AMX = fn
         return _AMX
@@ -712,6 +728,17 @@ def _expacc(E: torch.Tensor, W: torch.Tensor, native: bool, n: int | None = None
 # ---------------------------------------------------------------------------------------------
 # the projector
 # ---------------------------------------------------------------------------------------------
+def _split_rows(fn, n: int, min_rows: int = 2048) -> None:
+    """fn(a, b) over [0, n) in one contiguous share per worker thread (fn releases the GIL)."""
+    threads = max(1, torch.get_num_threads())
+    if threads <= 1 or n < 2 * min_rows:
+        fn(0, n)
+        return
+    cuts = [n * i // threads for i in range(threads + 1)]
+    for f in [_pool().submit(fn, a, b) for a, b in zip(cuts[:-1], cuts[1:]) if b > a]:
+        f.result()
+
+
 def _kmeans(X: torch.Tensor, k: int, iters: int = 30, seed: int = 0) -> torch.Tensor:
     """Labels of a k-means++ seeded Lloyd clustering of the rows of X (float64)."""
     gen = torch.Generator().manual_seed(seed)
@@ -894,14 +921,17 @@ class FastProjector:
         n = cand.numel()
         ref, P, cnt = (torch.empty(n, dtype=torch.int64) for _ in range(3))
         D2, yc = D2.contiguous(), yc.reshape(-1).contiguous()
-        _AMX_PLAN(D2.data_ptr(), n, self.n_clusters, yc.data_ptr(), self._thr_amx.data_ptr(),
-                  self.cluster_ref.data_ptr(), self._ends32.data_ptr(), ref.data_ptr(), P.data_ptr(), cnt.data_ptr())
-        few = ((cnt > 0) & (cnt <= max(1, self.n_clusters // 4))).nonzero().squeeze(1)
-        if few.numel():
-            Df = D2.index_select(0, few).sub_(self._delta(yc.index_select(0, few)[:, None], self.C2_32)).clamp_min_(0.0)
-            lb = (Df.sqrt_() - self.r32).clamp_min_(0.0)
-            total = lb.square_().mul_(-0.5 * self.gamma).exp_().mul_(self.mass32).sum(1)
-            cnt[few[total <= self.tol * (1 - 1e-5)]] = 0
+        k = self.n_clusters
+        few = max(1, k // 4)
+        tolf = float(torch.tensor(self.tol * (1 - 1e-5), dtype=torch.float32))
+
+        def part(a, b):
+            _AMX_PLAN(D2.data_ptr() + 4 * a * k, b - a, k, yc.data_ptr() + 4 * a, self._thr_amx.data_ptr(),
+                      self.cluster_ref.data_ptr(), self._ends32.data_ptr(), ref.data_ptr() + 8 * a,
+                      P.data_ptr() + 8 * a, cnt.data_ptr() + 8 * a, self.C2_32.data_ptr(), self.r32.data_ptr(),
+                      self.mass32.data_ptr(), self.gamma, tolf, few)
+
+        _split_rows(part, n)
         keep = (cnt > 0).nonzero().squeeze(1)
         return cand[keep], ref[keep], P[keep]
 
@@ -1014,7 +1044,7 @@ class FastProjector:
         """The AMX path: rows sorted by (reference, prefix), their kernel inputs built in one
         compiled pass, then one kernel call per (reference, share of a worker thread), each group
         of 32 queries with its own prefix of centres."""
-        for r in torch.unique(ref).tolist():
+        for r in torch.bincount(ref, minlength=self.R.shape[0]).nonzero().squeeze(1).tolist():
             self._ref_tables(r)
         o = torch.argsort(ref * (self.N + 1) + Pi, stable=True)  # by reference, then prefix
         rows, ref, Pi = near[o].contiguous(), ref[o].contiguous(), Pi[o]
@@ -1023,8 +1053,12 @@ class FastProjector:
         U3 = torch.empty(n, 3 * Kw, dtype=torch.bfloat16)
         ss = torch.empty(n, dtype=torch.float64)
         Yc = Yc.contiguous()
-        _AMX_ROWS(Yc.data_ptr(), self.D, rows.data_ptr(), n, self.R.data_ptr(), ref.data_ptr(), self.gamma, Kw,
-                  U3.data_ptr(), ss.data_ptr())
+
+        def part(a, b):
+            _AMX_ROWS(Yc.data_ptr(), self.D, rows.data_ptr() + 8 * a, b - a, self.R.data_ptr(), ref.data_ptr() + 8 * a,
+                      self.gamma, Kw, U3.data_ptr() + 2 * 3 * Kw * a, ss.data_ptr() + 8 * a)
+
+        _split_rows(part, n)
         fac = ss.mul_(-0.5 * self.gamma).exp_()
         change = (torch.nonzero(ref[1:] != ref[:-1]).squeeze(1) + 1).tolist()
         seg = [0] + change + [n]
