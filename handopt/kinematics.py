@@ -325,8 +325,28 @@ class TipKinematics:
             steps.append(merged)
         return cls(steps, model._n_chain, model._col.clone(), model._q_fixed.to(torch.float64).clone())
 
-    def encode(self, q: torch.Tensor, hand_length: float, position_scale: float) -> torch.Tensor:
-        """Pose vectors (B, 60) of joint angles q (B, n_joints): FK + :func:`handopt.encoding.encode`."""
+    def _program(self):
+        """The steps as the compiled kernel's (ops, digit starts, constants), built once."""
+        if getattr(self, "_prog", None) is None:
+            ops, starts, consts = [], [0], []
+            for seq in self.steps:
+                for kind, val in seq:
+                    if kind == "const":
+                        ops.append((0, len(consts)))
+                        consts.append(val.to(torch.float64))
+                    else:
+                        ops.append((1, int(val)))
+                starts.append(len(ops))
+            self._prog = (torch.tensor(ops, dtype=torch.int64).reshape(-1, 2).contiguous(),
+                          torch.tensor(starts, dtype=torch.int64),
+                          torch.stack(consts).contiguous() if consts else torch.zeros(1, 4, 4, dtype=torch.float64))
+        return self._prog
+
+    def encode(self, q: torch.Tensor, hand_length: float, position_scale: float, native: bool = True) -> torch.Tensor:
+        """Pose vectors (B, 60) of joint angles q (B, n_joints): FK + :func:`handopt.encoding.encode`.
+
+        ``native`` (default): the compiled kernel where it builds (same float64 result to
+        rounding; not for tensors that need gradients), else torch."""
         q = torch.as_tensor(q, dtype=torch.float64)
         B = q.shape[0]
         th = self.q_fixed.expand(B, -1).clone()
@@ -334,6 +354,13 @@ class TipKinematics:
             th[:, self.col] = q
         thT = th.T.contiguous()
         cos, sin = torch.cos(thT), torch.sin(thT)
+        fk = None
+        if native and not thT.requires_grad and all(seq and seq[0][0] == "const" for seq in self.steps):
+            from .manifold.fastproject import native_fk
+            fk = native_fk()
+        if fk is not None:
+            ops, starts, consts = self._program()
+            return fk(ops, starts, consts, cos, sin, float(position_scale / hand_length))
         out = torch.empty(5, 4, 3, B, dtype=torch.float64)  # digit, [t, x, y, z columns], xyz, sample
         for d, seq in enumerate(self.steps):
             S = None  # (4, 3B): rows = [x col, y col, z col, t] of the running transform

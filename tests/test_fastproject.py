@@ -242,6 +242,11 @@ def test_tip_kinematics_equals_pytorch_kinematics(fm, hand):
     Y1 = tk.encode(q, spec.hand_length, fm.position_scale)
     assert Y1.dtype == torch.float64 and Y1.shape == Y0.shape
     assert float((Y0 - Y1).abs().max()) <= 1e-7
+    # the compiled kernel and the torch steps: the same float64 arithmetic up to rounding
+    Y2 = tk.encode(q, spec.hand_length, fm.position_scale, native=False)
+    if fpm.native_fk() is not None:
+        assert float((Y1 - Y2).abs().max()) <= 1e-12
+    assert tk.encode(q[:0], spec.hand_length, fm.position_scale).shape == (0, 60)
 
 
 def test_tip_kinematics_declines_geometry_override():

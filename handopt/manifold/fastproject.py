@@ -147,6 +147,57 @@ void handopt_expacc(const float* E, int64_t ld, int64_t B, int64_t N, const doub
         out[3 * i] = s0; out[3 * i + 1] = s1; out[3 * i + 2] = s2;
     }
 }
+/* Fingertip pose vectors by forward kinematics along each digit's palm -> tip path (the compiled
+   form of handopt.kinematics.TipKinematics.encode, float64 throughout).  ops (nops, 2): (kind,
+   index) with kind 0 = right-multiply by the constant transform consts[index] (4 x 4 row-major),
+   kind 1 = rotate about the running z axis by joint angle index; digit d's ops are
+   ops[dstart[d] .. dstart[d + 1]), the first a constant.  cs, sn (nj, B): cos and sin of the joint
+   angles (row stride ld).  The running transform is kept as S = its 3 x 4 part by columns (x, y, z, t) for a
+   block of samples, so every step vectorises over the samples.  out (B, 12 ndig): per digit
+   [t * scale, x, y, z columns]. */
+void handopt_fk(const int64_t* ops, const int64_t* dstart, int64_t ndig, const double* consts,
+                const double* cs, const double* sn, int64_t ld, int64_t B, double scale, double* out) {
+    enum { BLK = 64 };
+    double S[12][BLK], N[12][BLK];
+    for (int64_t b0 = 0; b0 < B; b0 += BLK) {
+        const int64_t nb = B - b0 < BLK ? B - b0 : BLK;
+        for (int64_t d = 0; d < ndig; ++d) {
+            for (int64_t o = dstart[d]; o < dstart[d + 1]; ++o) {
+                const int64_t kind = ops[2 * o], idx = ops[2 * o + 1];
+                if (kind == 0) {
+                    const double* C = consts + 16 * idx;
+                    if (o == dstart[d]) {
+                        for (int r = 0; r < 4; ++r)
+                            for (int c = 0; c < 3; ++c)
+                                for (int64_t b = 0; b < nb; ++b) S[3 * r + c][b] = C[4 * c + r];
+                    } else {
+                        for (int j = 0; j < 4; ++j) {
+                            const double c0 = C[j], c1 = C[4 + j], c2 = C[8 + j], c3 = C[12 + j];
+                            for (int c = 0; c < 3; ++c)
+                                for (int64_t b = 0; b < nb; ++b)
+                                    N[3 * j + c][b] = c0 * S[c][b] + c1 * S[3 + c][b] + c2 * S[6 + c][b] + c3 * S[9 + c][b];
+                        }
+                        memcpy(S, N, sizeof S);
+                    }
+                } else {
+                    const double* co = cs + idx * ld + b0;
+                    const double* si = sn + idx * ld + b0;
+                    for (int c = 0; c < 3; ++c)
+                        for (int64_t b = 0; b < nb; ++b) {
+                            const double x = S[c][b], y = S[3 + c][b];
+                            S[c][b] = x * co[b] + y * si[b];
+                            S[3 + c][b] = y * co[b] - x * si[b];
+                        }
+                }
+            }
+            for (int64_t b = 0; b < nb; ++b) {
+                double* w = out + (b0 + b) * 12 * ndig + 12 * d;
+                w[0] = S[9][b] * scale; w[1] = S[10][b] * scale; w[2] = S[11][b] * scale;
+                for (int r = 0; r < 9; ++r) w[3 + r] = S[r][b];
+            }
+        }
+    }
+}
 /* Fused: out[i, 0..2] = sum_n exp(U[i] . V_n) * W[0..2, n] over ntiles tiles of 16 centres, without
    materialising the (B, n) exponents.  U (B, K) float32 rows; VT (ntiles, K, 16): tile t holds
    V[16t + j][d] at [t][d][j]; W (3, ldw) float64 with ldw >= 16 ntiles (zero-padded). */
@@ -451,6 +502,7 @@ int handopt_amx(const uint16_t* U3, int64_t B, int64_t K3, const uint16_t* VB, c
 
 _LIB = None
 _FUSED = None
+_FK = None
 _AMX = None
 _AMX_ROWS = None
 _AMX_PLAN = None
@@ -524,6 +576,11 @@ def _load_native():
         fused.restype = None
         if not (_self_test(fn) and _self_test_fused(fused)):
             return None
+        global _FK
+        _FK = lib.handopt_fk
+        _FK.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
+                        ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_double, ctypes.c_void_p]
+        _FK.restype = None
         _LIB, _FUSED = fn, fused
         return _LIB
 
@@ -685,6 +742,23 @@ def kernel_name() -> str:
     if fused_kernel_available():
         return "avx512-fused" if "avx512f" in _cpu_flags() else "fused"
     return "gemm+expacc" if native_kernel_available() else "torch"
+
+
+def native_fk():
+    """``fk(ops, starts, consts, cos, sin, scale) -> (B, 12 n_digits)`` with the compiled
+    forward-kinematics kernel, the samples split over the worker threads; None without the
+    native library (see :func:`_load_native`)."""
+    if _load_native() is None or _FK is None:
+        return None
+
+    def fk(ops, starts, consts, cos, sin, scale):
+        nd, (nj, B) = starts.numel() - 1, cos.shape
+        out = torch.empty(B, 12 * nd, dtype=torch.float64)
+        _split_rows(lambda a, b: _FK(ops.data_ptr(), starts.data_ptr(), nd, consts.data_ptr(), cos.data_ptr() + 8 * a,
+                                     sin.data_ptr() + 8 * a, B, b - a, scale, out.data_ptr() + 8 * 12 * nd * a), B)
+        return out
+
+    return fk
 
 
 def fused_kernel_available() -> bool:
