@@ -76,7 +76,7 @@ def machine_info() -> dict:
         gpy = getattr(sys.modules["GPy"], "__version__", "installed")
     except Exception:
         gpy = None
-    from .manifold.fastproject import native_kernel_available
+    from .manifold.fastproject import kernel_name, native_kernel_available
 
     a = torch.randn(1536, 1536)
     gflops = {}
@@ -90,7 +90,7 @@ def machine_info() -> dict:
     return {"cores": os.cpu_count(), "torch_threads": torch.get_num_threads(), "cpu": cpu,
             "sgemm_gflops_by_threads": gflops,
             "python": platform.python_version(), "torch": torch.__version__, "numpy": np.__version__,
-            "gpy": gpy, "native_kernel": native_kernel_available(),
+            "gpy": gpy, "native_kernel": native_kernel_available(), "projection_kernel": kernel_name(),
             "omp_wait_policy": os.environ.get("OMP_WAIT_POLICY"), "platform": platform.platform()}
 
 
@@ -564,7 +564,7 @@ def summary(res: dict) -> str:
     L = []
     m = res["machine"]
     L.append(f"machine: {m['cores']} cores ({m['cpu']}), torch {m['torch']} ({m['torch_threads']} threads), "
-             f"GPy {m['gpy'] or 'unavailable'}, native kernel {'yes' if m['native_kernel'] else 'no'}, "
+             f"GPy {m['gpy'] or 'unavailable'}, native kernel {'yes' if m['native_kernel'] else 'no'} (projection: {m.get('projection_kernel', '?')}), "
              f"sgemm GFLOP/s by threads {', '.join(f'{k}: {v:.0f}' for k, v in m['sgemm_gflops_by_threads'].items())}; "
              f"load average at start {res['load_average_start'][0]:.2f}, at end {res['load_average_end'][0]:.2f}")
     pr = res.get("projection", {})

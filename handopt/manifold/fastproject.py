@@ -35,10 +35,21 @@ Evaluation (float32 distances, float64 accumulation)
     the compiled kernel a torch GEMM + exp-accumulate does the same (slower, same result to
     rounding).
 
+AMX path (Intel CPUs with AMX-BF16 on Linux; ``HANDOPT_AMX=0`` disables it)
+    The dot products go to the tile unit.  It multiplies bfloat16 (8 significant bits) with
+    float32 accumulation, so each float32 operand is split into three bfloat16 parts
+    ``x = h + m + l`` and the six products down to 2^-16 (hh, hm, mh, hl, lh, mm) are summed:
+    the exponents come out as accurate as a float32 GEMM's (measured closer to float64).  Per
+    step the kernel multiplies 32 queries by 32 centres in four accumulator tiles while the
+    vector units exponentiate and accumulate (float64) the previous step.  Each group of 32
+    queries runs to its own prefix of centres.  The plan's per-row pass (nearest cluster, needed
+    clusters, prefix end, the few-cluster bound) and the split of the query rows are compiled
+    too and run in the worker threads, so little is left to Python per chunk.
+
 Limits: the back-constraint kernel is wide compared with the spread of the human poses
 (``gamma_bc`` = 2: a human-like pose still needs ~60-90 % of the centres at ``tol`` = 5e-5),
-so for human-like poses the cost stays close to a dense float32 GEMM; the large gains are for
-poses far from the human data.  Measured by ``handopt bench``.
+so for human-like poses skipping saves little and the speed is that of the kernel; the large
+gains from skipping are for poses far from the human data.  Measured by ``handopt bench``.
 
 Cell certification
     The AI only needs each point's grid cell.  :meth:`FastProjector.cells` returns the cell of
