@@ -162,7 +162,7 @@ def bench_projection(quick: bool = False) -> dict:
     gamma = float(sd["gamma_bc"])
     gpy_map = _gpy_mapping(Yt.numpy(), sd["A"], gamma)
     loads = _workloads(fm, quick)
-    rep = 2 if quick else 3
+    rep = 2 if quick else 5
     res = {"n_centres": int(Yt.shape[0]), "dim": int(Yt.shape[1]), "gamma_bc": gamma,
            "fast_build_seconds": build_s, "fast_check_deviation": fp.check_deviation,
            "n_clusters": fp.n_clusters, "tol": fp.tol, "repeats": f"best of {rep}", "sets": {}}
