@@ -88,11 +88,10 @@ _C_EXP = r"""
 #include <string.h>
 #if defined(__AVX512F__)
 #include <immintrin.h>
-static inline __m512 vexp16(__m512 x) {
-    const __m512 LOG2E = _mm512_set1_ps(1.44269504088896341f);
-    x = _mm512_max_ps(x, _mm512_set1_ps(-87.0f));
-    x = _mm512_min_ps(x, _mm512_set1_ps(88.0f));
-    __m512 k = _mm512_roundscale_ps(_mm512_mul_ps(x, LOG2E), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+/* exp(x) = p * 2^k: k = round(x / ln 2) (returned in *k) and p = exp(x - k ln 2) by polynomial. */
+static inline __m512 vexp16_poly(__m512 x, __m512* k_out) {
+    const __m512 k = _mm512_roundscale_ps(_mm512_mul_ps(x, _mm512_set1_ps(1.44269504088896341f)),
+                                          _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
     __m512 r = _mm512_fnmadd_ps(k, _mm512_set1_ps(0.693359375f), x);
     r = _mm512_fnmadd_ps(k, _mm512_set1_ps(-2.12194440e-4f), r);
     __m512 p = _mm512_set1_ps(1.9875691500E-4f);
@@ -101,7 +100,15 @@ static inline __m512 vexp16(__m512 x) {
     p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(4.1665795894E-2f));
     p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.6666665459E-1f));
     p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(5.0000001201E-1f));
-    p = _mm512_fmadd_ps(p, _mm512_mul_ps(r, r), _mm512_add_ps(r, _mm512_set1_ps(1.0f)));
+    *k_out = k;
+    return _mm512_fmadd_ps(p, _mm512_mul_ps(r, r), _mm512_add_ps(r, _mm512_set1_ps(1.0f)));
+}
+/* exp clamped to [-87, 88], the power of two built in the exponent bits. */
+static inline __m512 vexp16(__m512 x) {
+    x = _mm512_max_ps(x, _mm512_set1_ps(-87.0f));
+    x = _mm512_min_ps(x, _mm512_set1_ps(88.0f));
+    __m512 k;
+    const __m512 p = vexp16_poly(x, &k);
     __m512i e = _mm512_slli_epi32(_mm512_add_epi32(_mm512_cvtps_epi32(k), _mm512_set1_epi32(127)), 23);
     return _mm512_mul_ps(p, _mm512_castsi512_ps(e));
 }
@@ -383,17 +390,8 @@ void handopt_amx_plan(const float* D2, int64_t n, int64_t k, const float* yy, co
 }
 /* exp without clamping: scalef gives 0 (not garbage) far below the float range; x <= 88. */
 static inline __m512 amx_exp16(__m512 x) {
-    __m512 k = _mm512_roundscale_ps(_mm512_mul_ps(x, _mm512_set1_ps(1.44269504088896341f)),
-                                    _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-    __m512 r = _mm512_fnmadd_ps(k, _mm512_set1_ps(0.693359375f), x);
-    r = _mm512_fnmadd_ps(k, _mm512_set1_ps(-2.12194440e-4f), r);
-    __m512 p = _mm512_set1_ps(1.9875691500E-4f);
-    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.3981999507E-3f));
-    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(8.3334519073E-3f));
-    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(4.1665795894E-2f));
-    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.6666665459E-1f));
-    p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(5.0000001201E-1f));
-    p = _mm512_fmadd_ps(p, _mm512_mul_ps(r, r), _mm512_add_ps(r, _mm512_set1_ps(1.0f)));
+    __m512 k;
+    const __m512 p = vexp16_poly(x, &k);
     return _mm512_scalef_ps(p, k);
 }
 #define AMX_W_ARGS const __m512d a0, const __m512d a1, const __m512d a2, const __m512d a3, \
@@ -763,7 +761,7 @@ def native_fk():
         return None
 
     def fk(ops, starts, consts, cos, sin, scale):
-        nd, (nj, B) = starts.numel() - 1, cos.shape
+        nd, B = starts.numel() - 1, cos.shape[1]
         out = torch.empty(B, 12 * nd, dtype=torch.float64)
         _split_rows(lambda a, b: _FK(ops.data_ptr(), starts.data_ptr(), nd, consts.data_ptr(), cos.data_ptr() + 8 * a,
                                      sin.data_ptr() + 8 * a, B, b - a, scale, out.data_ptr() + 8 * 12 * nd * a), B)
@@ -1101,7 +1099,7 @@ class FastProjector:
         seg = [0] + change + [rows_all.numel()]
         for a, b in zip(seg[:-1], seg[1:]):
             ref = int(ref_all[a])
-            V, W, end, VT, Wp, VB = self._ref_tables(ref)
+            V, W, end, VT, Wp, _ = self._ref_tables(ref)
             rows_g = rows_all[a:b]
             u = Yc.index_select(0, rows_g) - self.R[ref]
             U = torch.cat([(g * u).float(), torch.ones(rows_g.numel(), 1), torch.zeros(rows_g.numel(), self._pad)], 1)
@@ -1113,14 +1111,12 @@ class FastProjector:
             po = torch.argsort(Pi, stable=True)
             rows_g, Pi, u, fac = rows_g[po], Pi[po], u[po], fac[po]
             U = U[po]
-            U3 = _amx_rows(U) if VB is not None else None  # split once per group, rows padded to 32
             for s in range(0, rows_g.numel(), self.block):
                 e = min(rows_g.numel(), s + self.block)
                 P = int(Pi[e - 1])
                 if P == 0:
                     continue
-                u3 = None if U3 is None else U3[s:s + (e - s + 31) // 32 * 32]
-                tasks.append((U[s:e], V, W, P, rows_g[s:e], fac[s:e], VT, Wp, VB, u3))
+                tasks.append((U[s:e], V, W, P, rows_g[s:e], fac[s:e], VT, Wp))
                 pairs += (e - s) * P
         self._run_blocks(tasks, out)
         return pairs, int(near.numel())
@@ -1182,12 +1178,9 @@ class FastProjector:
         matrix in memory), blocks run in ``torch.get_num_threads()`` worker threads (the kernel
         releases the GIL).  Otherwise a GEMM then the exp-accumulate kernel (or torch) per block."""
         threads = torch.get_num_threads()
-        amx = self.native and _load_amx() is not None
-        if amx or (self.native and fused_kernel_available()):
+        if self.native and fused_kernel_available():
             def fused(t):
-                U, _, _, P, rows, fac, VT, Wp, VB, U3 = t
-                if U3 is not None and amx:
-                    return rows, _amx(U3, U.shape[0], VB, -(-P // 16), Wp).mul_(fac)
+                U, _, _, P, rows, fac, VT, Wp = t
                 return rows, _fused(U, VT, -(-P // 16), Wp).mul_(fac)
 
             results = map(fused, tasks) if threads <= 1 or len(tasks) < 2 else _pool().map(fused, tasks)
