@@ -86,77 +86,81 @@ def test_random_hand_poses_are_mostly_skipped(proj, pose_sets):
     assert proj.stats["n_near"] < 0.2 * proj.stats["n"]
 
 
+def _left_out_mass(proj, Yc, near, ref, P):
+    """(n, 2): sum over the centres each row's plan leaves out of |a_nj| K(y, y_n)."""
+    K = torch.exp(-0.5 * proj.gamma * torch.cdist(Yc, proj.Y) ** 2)  # (n, N) in sorted centre order
+    kept = torch.zeros_like(K, dtype=torch.bool)
+    for r in torch.unique(ref).tolist():
+        pos = torch.empty(proj.N, dtype=torch.long)
+        pos[proj._ref_tables(r)["cols"]] = torch.arange(proj.N)  # position of each centre in r's order
+        m = ref == r
+        kept[near[m]] = pos[None, :] < P[m][:, None]
+    return (K * ~kept) @ proj.A.abs()
+
+
+@pytest.mark.parametrize("compiled", [False, True], ids=["torch-plan", "compiled-plan"])
 @pytest.mark.parametrize("name", ["human_test", "random", "michelangelo"])
-def test_skipped_mass_is_bounded(proj, pose_sets, name):
-    """What the plan leaves out really is at most tol per latent coordinate."""
+def test_skipped_mass_is_bounded(proj, pose_sets, name, compiled):
+    """What the plan leaves out (the centres past each row's prefix, and the rows it drops) really
+    is at most tol per latent coordinate, and for human-like poses it does leave centres out."""
+    if compiled and not fpm.amx_kernel_available():
+        pytest.skip("the compiled plan comes with the AMX kernel")
     Y = pose_sets[name][:1500]
     Yc = Y - proj.y_mean
-    near, _, need_near = proj._plan(Yc)
-    need = torch.zeros(Yc.shape[0], proj.n_clusters, dtype=torch.bool)
-    if near.numel():
-        need[near] = need_near
-    K = torch.exp(-0.5 * proj.gamma * torch.cdist(Yc, proj.Y) ** 2)  # (n, N), sorted centre order
-    skipped_cols = ~need[:, proj.label]  # (n, N)
-    mass = (K * skipped_cols) @ proj.A.abs()  # (n, 2): sum over skipped centres of |a_nj| K_n
-    assert float(mass.max()) <= proj.tol
+    near, ref, P = proj._plan(Yc, compiled=compiled)
+    assert bool((P > 0).all()) and bool((P <= proj.N).all())
+    assert float(_left_out_mass(proj, Yc, near, ref, P).max()) <= proj.tol
+    if name == "human_test":
+        assert near.numel() == Y.shape[0] and float(P.double().mean()) < 0.9 * proj.N
 
 
-def test_amx_plan_is_the_torch_plan(proj, pose_sets):
-    """The compiled plan of the AMX path keeps the rows the torch plan keeps and gives each the
-    prefix the torch plan's need mask implies (the same bound; its rearranged form may only be
-    more conservative)."""
+def test_compiled_plan_is_the_torch_plan(proj, pose_sets):
+    """The compiled plan (float32 exponentials of its own) keeps the rows the torch plan keeps and
+    gives them the same reference and prefix, but for a few bounds at the threshold."""
     if not fpm.amx_kernel_available():
-        pytest.skip("no AMX-BF16 here")
+        pytest.skip("the compiled plan comes with the AMX kernel")
     for name in ("human_test", "michelangelo", "random"):
         Yc = pose_sets[name][:2000] - proj.y_mean
-        near, D2, need = proj._plan(Yc)
-        near_a, ref_a, P_a = proj._plan(Yc, amx=True)
-        assert torch.equal(near_a, near), name
-        ref = proj.cluster_ref[D2.argmin(1)]
-        P = torch.where(need, proj._ends.index_select(0, ref), 0).max(1).values
-        assert torch.equal(ref_a, ref), name
-        assert bool((P_a >= P).all()) and float((P_a > P).double().mean()) < 0.01, name
-
-
-@pytest.mark.parametrize("name", ["human_test", "michelangelo"])
-def test_amx_skipped_mass_is_bounded(proj, pose_sets, name):
-    """What the AMX path leaves out (the centres past each row's prefix) is at most tol."""
-    if not fpm.amx_kernel_available():
-        pytest.skip("no AMX-BF16 here")
-    Yc = pose_sets[name][:1500] - proj.y_mean
-    near, ref, P = proj._plan(Yc, amx=True)
-    K = torch.exp(-0.5 * proj.gamma * torch.cdist(Yc, proj.Y) ** 2)  # (n, N) in sorted centre order
-    for r in torch.unique(ref).tolist():
-        proj._ref_tables(r)
-    kept = torch.zeros_like(K, dtype=torch.bool)
-    for i, (row, rr, p) in enumerate(zip(near.tolist(), ref.tolist(), P.tolist())):
-        cols = torch.cat([torch.arange(int(proj.starts[k]), int(proj.starts[k + 1])) for k in proj._corder[rr].tolist()])
-        kept[row, cols[:p]] = True
-    mass = (K * ~kept) @ proj.A.abs()
-    assert float(mass.max()) <= proj.tol
+        full = []
+        for compiled in (False, True):
+            near, ref, P = proj._plan(Yc, compiled=compiled)
+            Pf, rf = torch.zeros(Yc.shape[0], dtype=torch.long), torch.full((Yc.shape[0],), -1)
+            Pf[near], rf[near] = P, ref
+            full.append((Pf, rf))
+        (P0, r0), (P1, r1) = full
+        both = (P0 > 0) & (P1 > 0)
+        assert torch.equal(r0[both], r1[both]), name
+        assert float((P0 == P1).double().mean()) >= 0.99, name
 
 
 def test_amx_kernel_matches_torch():
-    """exp(U V^T) W with the AMX kernel, per-group prefixes, a partial last group, against float64."""
+    """2^(U V^T) W with the AMX kernel against float64: per-group prefixes across its blocks of
+    centres and its float32 flush period (600 centres = 38 tiles; groups of 32 rows see 600, 288
+    and 32 centres), a partial last group."""
     if not fpm.amx_kernel_available():
         pytest.skip("no AMX-BF16 here")
     g = torch.Generator().manual_seed(5)
     U = ((torch.rand(77, 64, generator=g) - 0.5) * 0.6).float()
-    V = ((torch.rand(150, 64, generator=g) - 0.5) * 3).float()
-    W = torch.randn(3, 150, generator=g, dtype=torch.float64)
+    V = ((torch.rand(600, 64, generator=g) - 0.5) * 3).float()
+    U[:, 63], V[:, 63] = 1.0, 0.0
+    V[:, 63] = -((U.double() @ V.double().T).max(0).values + 0.5).float()  # exponents <= -0.5
+    W = torch.randn(2, 600, generator=g)
     VB = fpm._amx_tiles(V)
-    Wp = torch.nn.functional.pad(W, (0, VB.shape[0] * 16 - 150)).contiguous()
-    gt = torch.tensor([VB.shape[0], 4, 2], dtype=torch.int64)   # groups of 32 rows: 160, 64, 32 centres
+    Wp = torch.nn.functional.pad(W, (0, VB.shape[0] * 16 - 600)).contiguous()
+    gt = torch.tensor([VB.shape[0], 18, 2], dtype=torch.int64)
     out = fpm._amx(fpm._amx_rows(U), VB, gt, Wp)
-    n = torch.tensor([150, 64, 32]).repeat_interleave(torch.tensor([32, 32, 13]))
-    K = torch.exp(U.double() @ V.double().T) * (torch.arange(150)[None, :] < n[:, None])
-    ref, scale = K @ W[:2].T, K @ W[:2].abs().T
+    n = torch.tensor([600, 288, 32]).repeat_interleave(torch.tensor([32, 32, 13]))
+    mask = torch.arange(600)[None, :] < n[:, None]
+    K = torch.exp2(U.double() @ V.double().T) * mask
+    ref, scale = K @ W.double().T, K @ W.double().abs().T
     err = (out - ref).abs() / scale
-    err32 = (torch.exp((U @ V.T).double()) * (torch.arange(150)[None, :] < n[:, None]) @ W[:2].T - ref).abs() / scale
+    err32 = ((torch.exp2((U @ V.T).double()) * mask) @ W.double().T - ref).abs() / scale
     assert out.shape == (77, 2)
     assert float(err.max()) <= max(float(err32.max()), 1e-6)
     with pytest.raises(ValueError, match="gtiles"):
         fpm._amx(fpm._amx_rows(U), VB, gt[:2], Wp)
+    with pytest.raises(ValueError, match="W"):
+        fpm._amx(fpm._amx_rows(U), VB, gt, Wp.double())
 
 
 def test_fused_kernel_matches_torch():

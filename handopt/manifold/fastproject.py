@@ -324,114 +324,173 @@ static inline uint16_t bf16_rne(float x) {  /* float32 -> bfloat16, round to nea
     return (uint16_t)(b >> 16);
 }
 static inline float bf16_f(uint16_t h) { const uint32_t b = (uint32_t)h << 16; float x; memcpy(&x, &b, 4); return x; }
-/* Rows of the AMX kernel's U3 = [Uh Um Ul] for U = [gamma (y - R_ref), 1, 0 ...] (float32, width K >
-   D) and ss = |y - R_ref|^2, for the query rows rows[i] of Y (float64, row stride D). */
-void handopt_amx_rows(const double* Y, int64_t D, const int64_t* rows, int64_t n, const double* R,
-                      const int64_t* ref, double gamma, int64_t K, uint16_t* U3, double* ss) {
+/* Bounds of 16 clusters (or reference groups) on what their members add to either latent
+   coordinate, from float32 squared distances dv = |y|^2 + c2 - 2 y.c: b = mass exp(-gamma/2 lb^2),
+   lb = max(0, sqrt(max(0, dv - (yy + c2) 1e-5 - 1e-6)) (1 - 2e-6) - rad), i.e. the float32 rounding
+   of dv and of the square root taken off, so lb is below the true distance less the radius; the
+   float32 exponential raised by 5e-5 relative (more than its rounding; clamped at -87, which only
+   raises it). */
+static inline __m512 plan_bounds16(const __m512 dv, const __m512 yv, const __m512 c2, const __m512 rad,
+                                   const __m512 mass, const __m512 ng) {
+    __m512 lb2 = _mm512_sub_ps(dv, _mm512_fmadd_ps(_mm512_add_ps(yv, c2), _mm512_set1_ps(1e-5f), _mm512_set1_ps(1e-6f)));
+    lb2 = _mm512_max_ps(lb2, _mm512_setzero_ps());
+    __m512 lb = _mm512_fmsub_ps(_mm512_sqrt_ps(lb2), _mm512_set1_ps(1.0f - 2e-6f), rad);
+    lb = _mm512_max_ps(lb, _mm512_setzero_ps());
+    const __m512 e = vexp16(_mm512_mul_ps(_mm512_mul_ps(lb, lb), ng));
+    return _mm512_mul_ps(_mm512_mul_ps(e, mass), _mm512_set1_ps(1.0f + 5e-5f));
+}
+/* The plan of n query rows Y (float64, centred, row stride D), and the AMX kernel's rows for them.
+   Tables (float32): RT (D, nr) the reference points by columns with r2 = |R|^2, rrad, rmass (the
+   reference groups' radii and masses), nr % 16 == 0, padded columns with r2 = 1e30 and mass 0; CT
+   (D, kp) the cluster centres likewise with c2, rad, mass, kp % 64 == 0; k real clusters, cref
+   their references, corder (n_ref, k) each reference's cluster order and ends (n_ref, k) int32
+   the end column of the cluster at each position of it.  Per row: a row whose bounds summed over
+   the reference groups are at most tol skips everything (P = 0); otherwise ref = cref of the
+   nearest cluster, and in ref's order the trailing clusters whose bounds sum (float64) to at most
+   tol are left out: P = the end column of the last cluster kept (0: none).  Rows with P > 0 get
+   U3 (3K bf16, K >= D + 2) = the bf16 x 3 split of [gamma u, 1, -gamma/2 log2(e) |u|^2, 0 ...],
+   u = y - R[ref] (float64 R (n_ref, D)).  Returns 0, or 2 when out of memory. */
+int handopt_plan_rows(const double* Y, int64_t n, int64_t D, const float* RT, int64_t nr, const float* r2,
+                      const float* rrad, const float* rmass, const float* CT, int64_t kp, int64_t k, const float* c2,
+                      const float* rad, const float* mass, const int64_t* cref, const int64_t* corder,
+                      const int32_t* ends, const double* R, float gamma, double tol, int64_t K,
+                      int64_t* ref, int64_t* P, uint16_t* U3) {
+    float* y32 = (float*)malloc((size_t)D * sizeof(float));
+    float* d2 = (float*)aligned_alloc(64, (size_t)kp * sizeof(float));
+    float* b = (float*)aligned_alloc(64, (size_t)kp * sizeof(float));
+    if (y32 == NULL || d2 == NULL || b == NULL) { free(y32); free(d2); free(b); return 2; }
+    const __m512 ng = _mm512_set1_ps(-0.5f * gamma);
+    const double log2e = 1.4426950408889634;
     for (int64_t i = 0; i < n; ++i) {
-        const double* y = Y + rows[i] * D;
-        const double* r = R + ref[i] * D;
-        uint16_t* o = U3 + i * 3 * K;
+        const double* y = Y + i * D;
+        double yyd = 0.0;
+        for (int64_t d = 0; d < D; ++d) { y32[d] = (float)y[d]; yyd += (double)y32[d] * (double)y32[d]; }
+        const float yyf = (float)yyd;
+        const __m512 yv = _mm512_set1_ps(yyf);
+        ref[i] = -1; P[i] = 0;
+        /* coarse: the reference groups */
+        double coarse = 0.0;
+        for (int64_t j = 0; j < nr; j += 16) {
+            __m512 acc = _mm512_setzero_ps();
+            for (int64_t d = 0; d < D; ++d) acc = _mm512_fmadd_ps(_mm512_set1_ps(y32[d]), _mm512_loadu_ps(RT + d * nr + j), acc);
+            const __m512 rr = _mm512_loadu_ps(r2 + j);
+            const __m512 dv = _mm512_fmadd_ps(acc, _mm512_set1_ps(-2.0f), _mm512_add_ps(yv, rr));
+            const __m512 bb = plan_bounds16(dv, yv, rr, _mm512_loadu_ps(rrad + j), _mm512_loadu_ps(rmass + j), ng);
+            coarse += _mm512_reduce_add_pd(_mm512_cvtps_pd(_mm512_castps512_ps256(bb)))
+                    + _mm512_reduce_add_pd(_mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(bb), 1))));
+        }
+        if (coarse <= tol) continue;
+        /* fine: every cluster, 64 at a time */
+        __m512 vmin = _mm512_set1_ps(3.0e38f);
+        for (int64_t j = 0; j < kp; j += 64) {
+            __m512 a0 = _mm512_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;
+            for (int64_t d = 0; d < D; ++d) {
+                const __m512 yd = _mm512_set1_ps(y32[d]);
+                const float* c = CT + d * kp + j;
+                a0 = _mm512_fmadd_ps(yd, _mm512_loadu_ps(c), a0);
+                a1 = _mm512_fmadd_ps(yd, _mm512_loadu_ps(c + 16), a1);
+                a2 = _mm512_fmadd_ps(yd, _mm512_loadu_ps(c + 32), a2);
+                a3 = _mm512_fmadd_ps(yd, _mm512_loadu_ps(c + 48), a3);
+            }
+            const __m512 acc[4] = {a0, a1, a2, a3};
+            for (int q = 0; q < 4; ++q) {
+                const int64_t jj = j + 16 * q;
+                const __m512 cc = _mm512_loadu_ps(c2 + jj);
+                const __m512 dv = _mm512_fmadd_ps(acc[q], _mm512_set1_ps(-2.0f), _mm512_add_ps(yv, cc));
+                _mm512_store_ps(d2 + jj, dv);
+                vmin = _mm512_min_ps(vmin, dv);
+                _mm512_store_ps(b + jj, plan_bounds16(dv, yv, cc, _mm512_loadu_ps(rad + jj), _mm512_loadu_ps(mass + jj), ng));
+            }
+        }
+        const float dmin = _mm512_reduce_min_ps(vmin);
+        int64_t best = 0;
+        while (best < k - 1 && d2[best] != dmin) ++best;
+        const int64_t r = cref[best];
+        const int64_t* co = corder + r * k;
         double s = 0.0;
+        int64_t p = 0;
+        for (int64_t pos = k - 1; pos >= 0; --pos) {
+            s += (double)b[co[pos]];
+            if (s > tol) { p = ends[r * k + pos]; break; }
+        }
+        ref[i] = r; P[i] = p;
+        if (p == 0) continue;
+        const double* rp = R + r * D;
+        uint16_t* o = U3 + i * 3 * K;
+        double ss = 0.0;
+        for (int64_t d = 0; d < D; ++d) { const double u = y[d] - rp[d]; ss += u * u; }
         for (int64_t d = 0; d < K; ++d) {
-            float x = d == D ? 1.0f : 0.0f;
-            if (d < D) { const double u = y[d] - r[d]; s += u * u; x = (float)(gamma * u); }
+            float x = 0.0f;
+            if (d < D) x = (float)(gamma * (y[d] - rp[d]));
+            else if (d == D) x = 1.0f;
+            else if (d == D + 1) x = (float)(-0.5 * gamma * log2e * ss);
             const uint16_t h = bf16_rne(x);
             const float rem = x - bf16_f(h);
             const uint16_t m = bf16_rne(rem);
             o[d] = h; o[K + d] = m; o[2 * K + d] = bf16_rne(rem - bf16_f(m));
         }
-        ss[i] = s;
     }
+    free(y32); free(d2); free(b);
+    return 0;
 }
-/* The fine plan of n queries against k clusters.  D2 (n, k) float32 = |y|^2 + |c|^2 - 2 y.c from
-   a GEMM, yy (n,) = |y|^2; cluster j is needed when D2 - (yy + c2_j) 1e-5 - 1e-6 (a lower bound
-   on the true squared distance, the rounding bound taken off) is below thresh2_j, i.e. when
-   D2 < thr_j + 1e-5 yy with thr_j = (thresh2_j + 1e-5 c2_j + 1e-6)(1 + 1e-6) (precomputed).  Per
-   row: ref = cref[argmin_j D2]; cnt = clusters needed; P = the end column, in ref's order (ends
-   (n_ref, k) int32), of the farthest needed cluster.  A row needing at most few clusters is
-   dropped (cnt = 0) when the bound summed over all clusters, sum_j mass_j exp(-gamma/2
-   max(0, sqrt(lb_j) - r_j)^2) with lb_j = max(0, D2 - (yy + c2_j) 1e-5 - 1e-6), is at most tolf. */
-void handopt_amx_plan(const float* D2, int64_t n, int64_t k, const float* yy, const float* thr,
-                      const int64_t* cref, const int32_t* ends, int64_t* ref, int64_t* P, int64_t* cnt,
-                      const float* c2, const float* rad, const float* mass, float gamma, float tolf, int64_t few) {
-    for (int64_t i = 0; i < n; ++i) {
-        const float* d = D2 + i * k;
-        const __m512 lim = _mm512_set1_ps(1e-5f * yy[i]);
-        __m512 vmin = _mm512_set1_ps(3.0e38f);
-        int64_t j = 0;
-        for (; j + 16 <= k; j += 16) vmin = _mm512_min_ps(vmin, _mm512_loadu_ps(d + j));
-        float dmin = _mm512_reduce_min_ps(vmin);
-        for (; j < k; ++j) if (d[j] < dmin) dmin = d[j];
-        int64_t best = 0;
-        while (best < k - 1 && d[best] != dmin) ++best;
-        const int32_t* e = ends + cref[best] * k;
-        __m512i vp = _mm512_setzero_si512();
-        int64_t c = 0;
-        for (j = 0; j + 16 <= k; j += 16) {
-            const __mmask16 m = _mm512_cmp_ps_mask(_mm512_loadu_ps(d + j), _mm512_add_ps(_mm512_loadu_ps(thr + j), lim), _CMP_LT_OQ);
-            c += __builtin_popcount((unsigned)m);
-            vp = _mm512_mask_max_epi32(vp, m, vp, _mm512_loadu_si512((const void*)(e + j)));
-        }
-        int32_t p = _mm512_reduce_max_epi32(vp);
-        for (; j < k; ++j) if (d[j] < thr[j] + 1e-5f * yy[i]) { ++c; if (e[j] > p) p = e[j]; }
-        if (c > 0 && c <= few) {
-            double total = 0.0;
-            for (j = 0; j < k; ++j) {
-                float lb = d[j] - ((yy[i] + c2[j]) * 1e-5f + 1e-6f);
-                lb = lb > 0.0f ? sqrtf(lb) - rad[j] : -rad[j];
-                lb = lb > 0.0f ? lb : 0.0f;
-                total += (double)mass[j] * exp(-0.5 * (double)gamma * (double)lb * (double)lb);
-            }
-            if (total * (1.0 + 1e-6) <= (double)tolf) c = 0;
-        }
-        ref[i] = cref[best]; P[i] = p; cnt[i] = c;
-    }
-}
-/* exp without clamping: scalef gives 0 (not garbage) far below the float range; x <= 88. */
-static inline __m512 amx_exp16(__m512 x) {
-    __m512 k;
-    const __m512 p = vexp16_poly(x, &k);
+/* 2^t for t <= 0 (scalef gives 0 far below the float range): t = k + f, |f| <= 1/2, 2^f by a
+   degree-6 polynomial (near-minimax on [-1/2, 1/2], relative error 2e-8 with these float32
+   coefficients). */
+static inline __m512 amx_exp2_16(const __m512 t) {
+    const __m512 k = _mm512_roundscale_ps(t, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    const __m512 f = _mm512_sub_ps(t, k);
+    __m512 p = _mm512_set1_ps(1.53375775e-4f);
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(1.33998599e-3f));
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(9.61851981e-3f));
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(5.55032901e-2f));
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(2.40226462e-1f));
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(6.93147182e-1f));
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(1.0f));
     return _mm512_scalef_ps(p, k);
 }
-#define AMX_W_ARGS const __m512d a0, const __m512d a1, const __m512d a2, const __m512d a3, \
-    const __m512d b0, const __m512d b1, const __m512d b2, const __m512d b3
-#define AMX_W_PASS a0, a1, a2, a3, b0, b1, b2, b3
-#define AMX_W_LOAD(n) \
-    a0 = _mm512_loadu_pd(w0 + (n)); a1 = _mm512_loadu_pd(w0 + (n) + 8); a2 = _mm512_loadu_pd(w0 + (n) + 16); a3 = _mm512_loadu_pd(w0 + (n) + 24); \
-    b0 = _mm512_loadu_pd(w1 + (n)); b1 = _mm512_loadu_pd(w1 + (n) + 8); b2 = _mm512_loadu_pd(w1 + (n) + 16); b3 = _mm512_loadu_pd(w1 + (n) + 24);
-/* exp and float64 accumulation of rows q0..q1 of a stored 2 x 2 block of tiles (32 queries x 32
-   centres: cbuf[0..255] queries 0-15 x centres 0-15, +256 centres 16-31, +512/+768 queries 16-31). */
-static inline __attribute__((always_inline)) void amx_expacc(const float* cbuf, int q0, int q1, double* acc, AMX_W_ARGS) {
+/* exp2 and float32 accumulation of rows q0..q1 of a stored 2 x 2 block of tiles (32 queries x 32
+   centres: cbuf[0..255] queries 0-15 x centres 0-15, +256 centres 16-31, +512/+768 queries 16-31)
+   into acc (32 rows x [16 lanes of weight 0, 16 lanes of weight 1]). */
+static inline __attribute__((always_inline)) void amx_expacc(const float* cbuf, int q0, int q1, float* acc,
+        const __m512 wa0, const __m512 wa1, const __m512 wb0, const __m512 wb1) {
     for (int q = q0; q < q1; ++q) {
         const float* row = cbuf + (q < 16 ? q * 16 : 512 + (q - 16) * 16);
-        const __m512 e0 = amx_exp16(_mm512_load_ps(row));
-        const __m512 e1 = amx_exp16(_mm512_load_ps(row + 256));
-        const __m512d l0 = _mm512_cvtps_pd(_mm512_castps512_ps256(e0));
-        const __m512d h0 = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(e0), 1)));
-        const __m512d l1 = _mm512_cvtps_pd(_mm512_castps512_ps256(e1));
-        const __m512d h1 = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(e1), 1)));
-        double* ac = acc + q * 16;
-        __m512d s0 = _mm512_loadu_pd(ac), s1 = _mm512_loadu_pd(ac + 8);
-        s0 = _mm512_fmadd_pd(l0, a0, s0); s0 = _mm512_fmadd_pd(h0, a1, s0);
-        s0 = _mm512_fmadd_pd(l1, a2, s0); s0 = _mm512_fmadd_pd(h1, a3, s0);
-        s1 = _mm512_fmadd_pd(l0, b0, s1); s1 = _mm512_fmadd_pd(h0, b1, s1);
-        s1 = _mm512_fmadd_pd(l1, b2, s1); s1 = _mm512_fmadd_pd(h1, b3, s1);
-        _mm512_storeu_pd(ac, s0); _mm512_storeu_pd(ac + 8, s1);
+        const __m512 e0 = amx_exp2_16(_mm512_load_ps(row));
+        const __m512 e1 = amx_exp2_16(_mm512_load_ps(row + 256));
+        float* ac = acc + q * 32;
+        __m512 s0 = _mm512_load_ps(ac), s1 = _mm512_load_ps(ac + 16);
+        s0 = _mm512_fmadd_ps(e0, wa0, s0); s0 = _mm512_fmadd_ps(e1, wa1, s0);
+        s1 = _mm512_fmadd_ps(e0, wb0, s1); s1 = _mm512_fmadd_ps(e1, wb1, s1);
+        _mm512_store_ps(ac, s0); _mm512_store_ps(ac + 16, s1);
     }
 }
-/* out[i, 0..1] = sum_n exp(U[i] . V_n) W[0..1, n] over the first gtiles[i / 32] tiles of 16 centres.
+/* acc64 (32 rows x 32 lanes, float64) += a32 (float32); a32 = 0. */
+static inline void amx_flush(float* a32, double* ac) {
+    for (int q = 0; q < 32; ++q)
+        for (int j = 0; j < 32; j += 16) {
+            const __m512 s = _mm512_load_ps(a32 + 32 * q + j);
+            double* d = ac + 32 * q + j;
+            _mm512_storeu_pd(d, _mm512_add_pd(_mm512_loadu_pd(d), _mm512_cvtps_pd(_mm512_castps512_ps256(s))));
+            _mm512_storeu_pd(d + 8, _mm512_add_pd(_mm512_loadu_pd(d + 8),
+                _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(s), 1)))));
+        }
+    memset(a32, 0, 32 * 32 * sizeof(float));
+}
+/* out[i, 0..1] = sum_n 2^(U[i] . V_n) W[0..1, n] over the first gtiles[i / 32] tiles of 16 centres.
    U3 (B, 3K) bf16 rows [Uh Um Ul], K % 32 == 0; VB (ntiles, 3K/32, 16, 16, 2) bf16 with
    [t][c][r][j][p] = V3[16 t + j][32 c + 2 r + p] for V3 = [Vh Vm Vl] (the tile unit's
-   pair-interleaved layout); gtiles: one even count per group of 32 rows; W (2, ldw) float64,
-   ldw >= 16 max(gtiles), zero where padded.  Blocks of 16 centre tiles outside (read from cache
-   by every group); per step 32 queries x 32 centres in four accumulator tiles, the query part
-   loaded once for all the centre parts it multiplies (36 tile loads per 48 products); software-pipelined: while the tiles
-   accumulate one step, the vector units exponentiate and accumulate the previous one.  A last
-   group of fewer than 32 rows is copied into a zero-padded buffer.  Returns 0, or 1 on bad
-   sizes, 2 when out of memory. */
+   pair-interleaved layout); gtiles: one even count per group of 32 rows; W (2, ldw) float32,
+   ldw >= 16 max(gtiles), zero where padded; U . V_n <= 0 where it matters (larger values are
+   not clamped).  Blocks of TB centre tiles outside (read from cache by every group); per step 32
+   queries x 32 centres in four accumulator tiles, the query part loaded once for all the centre
+   parts it multiplies (36 tile loads per 48 products); software-pipelined across steps and
+   groups: while the tiles accumulate one step, the vector units exponentiate the previous one and
+   accumulate it in float32, 16 lanes per weight, which go to the float64 sums every FLUSH
+   tiles (so a float32 sum never holds more than 16 terms).  A last group of fewer than 32 rows
+   is copied into a zero-padded buffer.  Returns 0, or 1 on bad sizes, 2 when out of memory. */
 int handopt_amx(const uint16_t* U3, int64_t B, int64_t K3, const uint16_t* VB, const int64_t* gtiles,
-                const double* W, int64_t ldw, double* out) {
+                const float* W, int64_t ldw, double* out) {
+    enum { TB = 8, FLUSH = 16 };
     if (B <= 0 || K3 % 96 || K3 <= 0) return 1;
     const int64_t ng = (B + 31) / 32;
     int64_t maxt = 0;
@@ -440,12 +499,14 @@ int handopt_amx(const uint16_t* U3, int64_t B, int64_t K3, const uint16_t* VB, c
         if (gtiles[g] > maxt) maxt = gtiles[g];
     }
     if (ldw < 16 * maxt) return 1;
-    double* acc = (double*)calloc((size_t)ng * 32 * 16, sizeof(double));
+    double* acc = (double*)calloc((size_t)ng * 32 * 32, sizeof(double));
+    float* a32 = (float*)aligned_alloc(64, (size_t)ng * 32 * 32 * sizeof(float));
     uint16_t* tail = NULL;
-    if (acc == NULL) return 2;
+    if (acc == NULL || a32 == NULL) { free(acc); free(a32); return 2; }
+    memset(a32, 0, (size_t)ng * 32 * 32 * sizeof(float));
     if (B % 32) {
         tail = (uint16_t*)calloc((size_t)32 * K3, sizeof(uint16_t));
-        if (tail == NULL) { free(acc); return 2; }
+        if (tail == NULL) { free(acc); free(a32); return 2; }
         memcpy(tail, U3 + (ng - 1) * 32 * K3, (size_t)(B % 32) * K3 * sizeof(uint16_t));
     }
     handopt_tilecfg cfg;
@@ -457,19 +518,18 @@ int handopt_amx(const uint16_t* U3, int64_t B, int64_t K3, const uint16_t* VB, c
     const int64_t np = nk / 3;       /* chunks per part */
     /* products (query part, centre part): hh hm hl, mh mm, lh; each query chunk loaded once */
     const int64_t nsteps = 6 * np;
-    const int64_t TB = 16;
-    const double* w0 = W; const double* w1 = W + ldw;
+    const float* w0 = W; const float* w1 = W + ldw;
     float cbuf[4 * 256] __attribute__((aligned(64)));
+    int pending = 0, pend_flush = 0;  /* a step waits in cbuf: accumulate into pend_a32 (then flush) */
+    float* pend_a32 = a32;
+    double* pend_acc = acc;
+    __m512 wa0 = _mm512_setzero_ps(), wa1 = wa0, wb0 = wa0, wb1 = wa0;
     for (int64_t tb = 0; tb < maxt; tb += TB) {
         for (int64_t g = 0; g < ng; ++g) {
             const int64_t te = tb + TB < gtiles[g] ? tb + TB : gtiles[g];
             if (te <= tb) continue;
             const uint16_t* ua = (tail != NULL && g == ng - 1) ? tail : U3 + g * 32 * K3;
             const uint16_t* ub = ua + 16 * K3;
-            double* ac = acc + g * 32 * 16;
-            int prev = 0;  /* a block of products waits in cbuf */
-            __m512d a0, a1, a2, a3, b0, b1, b2, b3;
-            a0 = a1 = a2 = a3 = b0 = b1 = b2 = b3 = _mm512_setzero_pd();
             for (int64_t t = tb; t < te; t += 2) {
                 const uint16_t* va = VB + t * nk * 512;
                 const uint16_t* vb = va + nk * 512;
@@ -488,22 +548,35 @@ int handopt_amx(const uint16_t* U3, int64_t B, int64_t K3, const uint16_t* VB, c
                             _tile_dpbf16ps(1, 4, 7);
                             _tile_dpbf16ps(2, 5, 6);
                             _tile_dpbf16ps(3, 5, 7);
-                            if (prev) amx_expacc(cbuf, (int)(step * 32 / nsteps), (int)((step + 1) * 32 / nsteps), ac, AMX_W_PASS);
+                            if (pending)
+                                amx_expacc(cbuf, (int)(step * 32 / nsteps), (int)((step + 1) * 32 / nsteps), pend_a32,
+                                           wa0, wa1, wb0, wb1);
                         }
                     }
                 }
+                if (pending && pend_flush) amx_flush(pend_a32, pend_acc);
                 _tile_stored(0, cbuf, 64); _tile_stored(1, cbuf + 256, 64);
                 _tile_stored(2, cbuf + 512, 64); _tile_stored(3, cbuf + 768, 64);
-                prev = 1;
-                AMX_W_LOAD(t * 16)
+                pending = 1;
+                pend_a32 = a32 + g * 1024;
+                pend_acc = acc + g * 1024;
+                pend_flush = t + 2 >= gtiles[g] || (t + 2) % FLUSH == 0;
+                wa0 = _mm512_loadu_ps(w0 + t * 16); wa1 = _mm512_loadu_ps(w0 + t * 16 + 16);
+                wb0 = _mm512_loadu_ps(w1 + t * 16); wb1 = _mm512_loadu_ps(w1 + t * 16 + 16);
             }
-            amx_expacc(cbuf, 0, 32, ac, AMX_W_PASS);
         }
+    }
+    if (pending) {
+        amx_expacc(cbuf, 0, 32, pend_a32, wa0, wa1, wb0, wb1);
+        amx_flush(pend_a32, pend_acc);
     }
     _tile_release();
     for (int64_t i = 0; i < B; ++i)
-        for (int k = 0; k < 2; ++k) out[2 * i + k] = _mm512_reduce_add_pd(_mm512_loadu_pd(acc + i * 16 + 8 * k));
+        for (int k = 0; k < 2; ++k)
+            out[2 * i + k] = _mm512_reduce_add_pd(_mm512_add_pd(_mm512_loadu_pd(acc + i * 32 + 16 * k),
+                                                                _mm512_loadu_pd(acc + i * 32 + 16 * k + 8)));
     free(acc);
+    free(a32);
     free(tail);
     return 0;
 }
@@ -513,8 +586,7 @@ _LIB = None
 _FUSED = None
 _FK = None
 _AMX = None
-_AMX_ROWS = None
-_AMX_PLAN = None
+_PLAN_ROWS = None
 _AMX_TRIED = False
 _LIB_TRIED = False
 _LIB_LOCK = threading.Lock()
@@ -627,15 +699,12 @@ def _load_amx():
         fn.restype = ctypes.c_int
         if not _self_test_amx(fn):
             return None
-        global _AMX_ROWS, _AMX_PLAN
-        _AMX_ROWS, _AMX_PLAN = lib.handopt_amx_rows, lib.handopt_amx_plan
-        _AMX_ROWS.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p,
-                              ctypes.c_void_p, ctypes.c_double, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p]
-        _AMX_PLAN.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
-                              ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p,
-                              ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_float, ctypes.c_float,
-                              ctypes.c_int64]
-        _AMX_ROWS.restype = _AMX_PLAN.restype = None
+        global _PLAN_ROWS
+        _PLAN_ROWS = lib.handopt_plan_rows
+        _PLAN_ROWS.argtypes = ([ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_int64]
+                               + [ctypes.c_void_p] * 4 + [ctypes.c_int64, ctypes.c_int64] + [ctypes.c_void_p] * 7
+                               + [ctypes.c_float, ctypes.c_double, ctypes.c_int64] + [ctypes.c_void_p] * 3)
+        _PLAN_ROWS.restype = ctypes.c_int
         _AMX = fn
         return _AMX
 
@@ -701,12 +770,15 @@ def _amx_tiles(V: torch.Tensor) -> torch.Tensor:
 
 def _amx(U3: torch.Tensor, VB: torch.Tensor, gtiles: torch.Tensor, W: torch.Tensor) -> torch.Tensor:
     """(B, 2) float64: row i = sum over the first ``16 gtiles[i // 32]`` centres of
-    exp(U_i . V_n) W[:2, n], for ``U3 = _amx_rows(U)`` (B rows), VB from :func:`_amx_tiles`,
-    ``gtiles`` (ceil(B / 32),) int64 even tile counts, W zero-padded to VB's tiles."""
+    2^(U_i . V_n) W[:2, n], for ``U3 = _amx_rows(U)`` (B rows), VB from :func:`_amx_tiles`,
+    ``gtiles`` (ceil(B / 32),) int64 even tile counts, W (2, >= 16 ntiles) float32 zero-padded to
+    VB's tiles; ``U_i . V_n <= 0`` where it matters (the exponent is not clamped)."""
     B = U3.shape[0]
     gtiles = gtiles.to(torch.int64).contiguous()
     if gtiles.numel() != -(-B // 32) or (B and int(gtiles.max()) > VB.shape[0]):
         raise ValueError("gtiles: expected one tile count per 32 rows, at most the tables' tiles")
+    if W.dtype != torch.float32 or W.ndim != 2 or W.shape[0] != 2 or W.shape[1] < 16 * VB.shape[0] or not W.is_contiguous():
+        raise ValueError("W: expected contiguous float32 (2, >= 16 tiles) weights")
     out = torch.empty(B, 2, dtype=torch.float64)
     if B == 0:
         return out
@@ -723,19 +795,20 @@ def _self_test_amx(fn) -> bool:
     g = torch.Generator().manual_seed(2)
     U = (torch.rand(40, 64, generator=g) - 0.5).float()
     V = (torch.rand(70, 64, generator=g) - 0.5).float() * 4
+    U[:, 63], V[:, 63] = 1.0, -8.0  # exponents <= 0
     VB = _amx_tiles(V)
-    W = torch.nn.functional.pad(torch.randn(3, 70, generator=g, dtype=torch.float64), (0, VB.shape[0] * 16 - 70))
+    W = torch.nn.functional.pad(torch.randn(2, 70, generator=g), (0, VB.shape[0] * 16 - 70)).contiguous()
     saved, _AMX = _AMX, fn
     try:
         gt = torch.tensor([VB.shape[0], 2], dtype=torch.int64)  # rows 32-39 see only 32 centres
         out = _amx(_amx_rows(U), VB, gt, W)
-    except (RuntimeError, MemoryError):
+    except (RuntimeError, MemoryError, ValueError):
         return False
     finally:
         _AMX = saved
-    K = torch.exp(U.double() @ V.double().T)
+    K = torch.exp2(U.double() @ V.double().T)
     K[32:, 32:] = 0.0
-    err = (out - K @ W[:2, :70].T).abs() / (K @ W[:2, :70].abs().T)
+    err = (out - K @ W[:, :70].double().T).abs() / (K @ W[:, :70].double().abs().T)
     return bool(torch.isfinite(out).all()) and float(err.max()) <= 1e-6
 
 
@@ -875,7 +948,7 @@ class FastProjector:
     parallel_blocks = False
 
     def __init__(self, Y_train, y_mean, A, gamma: float, n_clusters: int = 128, tol: float = DEFAULT_TOL,
-                 block: int = 128, chunk: int = 32768, n_refs: int = 4, split_power: float = 0.5, seed: int = 0,
+                 block: int = 128, chunk: int = 32768, n_refs: int = 4, seed: int = 0,
                  native: bool | None = None):
         if not (tol > 0 and math.isfinite(tol)):
             raise ValueError(f"tol: expected a finite value > 0, got {tol!r}")
@@ -917,12 +990,6 @@ class FastProjector:
         self.W = torch.stack([self.A[:, 0], self.A[:, 1], absA.max(1).values]).contiguous()  # (3, N)
         self.n_clusters = k
         self.N, self.D = N, D
-        # per-cluster skip radius L_k: share tol_k = tol * m_k^p / sum m^p, m_k exp(-gamma/2 L_k^2) = tol_k
-        w = self.mass.clamp_min(1e-300) ** split_power
-        tol_k = self.tol * w / w.sum()
-        L = torch.sqrt((2.0 / self.gamma * torch.log(self.mass.clamp_min(1e-300) / tol_k)).clamp_min(0.0))
-        self.skip_radius = L
-        self.thresh2 = ((L + self.r) * (1.0 + 1e-9) + 1e-9) ** 2  # (k,) squared, with a margin for rounding
         # reference points for the float32 shift: a coarse k-means of the cluster centres
         n_ref = int(max(1, min(n_refs, k)))
         ref_lab = _kmeans(C, n_ref, seed=seed) if n_ref > 1 else torch.zeros(k, dtype=torch.long)
@@ -942,19 +1009,26 @@ class FastProjector:
         self.ref_mass32 = (self.ref_mass * (1 + 1e-6)).float()
         self.r32 = (self.r * (1 + 1e-6)).float()
         self.mass32 = (self.mass * (1 + 1e-6)).float()
-        self.thresh2_32 = (self.thresh2 * (1 + 1e-6)).float()
         self._ref_cache: dict[int, tuple] = {}
         # per reference: the clusters ordered by their lower-bound distance from it, and the end
-        # column of each cluster in that order
+        # column of the cluster at each position of that order
         sizes = self.starts[1:] - self.starts[:-1]
-        self._corder = [torch.argsort((C - self.R[r]).norm(dim=1) - self.r, stable=True) for r in range(self.R.shape[0])]
-        self._ends = torch.zeros(self.R.shape[0], k, dtype=torch.long)
-        for r, co in enumerate(self._corder):
-            self._ends[r, co] = sizes[co].cumsum(0)
-        self._ends32 = self._ends.to(torch.int32).contiguous()
-        # the AMX plan's per-cluster limit (see handopt_amx_plan): the same bound, rearranged
-        self._thr_amx = ((self.thresh2_32.double() + 1e-5 * self.C2_32.double() + 1e-6) * (1 + 1e-6)).float().contiguous()
+        self._corder = torch.stack([torch.argsort((C - self.R[r]).norm(dim=1) - self.r, stable=True)
+                                    for r in range(self.R.shape[0])]).contiguous()      # (n_ref, k)
+        self._ends_at = sizes[self._corder].cumsum(1).contiguous()                      # (n_ref, k)
+        self._ends_at32 = self._ends_at.to(torch.int32).contiguous()
         self._pad = (-(D + 1)) % 16
+        # the compiled plan's tables: float32 by columns, padded with entries that bound nothing
+        def cols(X, sq, rad, mass, mult):
+            m = -(-X.shape[0] // mult) * mult
+            T = torch.zeros(D, m, dtype=torch.float32)
+            T[:, :X.shape[0]] = X.T
+            pad = lambda v, fill: torch.cat([v, torch.full((m - v.numel(),), fill, dtype=torch.float32)]).contiguous()
+            return T.contiguous(), pad(sq, 1e30), pad(rad, 0.0), pad(mass, 0.0)
+
+        self._plan_refs = cols(self.R32, self.R2_32, self.ref_radius32, self.ref_mass32, 16)
+        self._plan_clusters = cols(self.C32, self.C2_32, self.r32, self.mass32, 64)
+        self._amx_width = -(-(D + 2) // 32) * 32       # [v, |v|^2 term, 1] for the AMX tables
         self.stats = {}
 
     @classmethod
@@ -963,60 +1037,68 @@ class FastProjector:
         return cls(sd["Y_train"], sd["y_mean"], sd["A"], sd["gamma_bc"], **kw)
 
     # -- bounds ---------------------------------------------------------------------------
-    def _plan(self, Yc: torch.Tensor, amx: bool = False):
-        """(near rows, their D2 to the centres (n_near, k), their need mask (n_near, k)); with
-        ``amx``, (near rows, their reference, their prefix end) from :meth:`_plan_amx`.
+    def _plan(self, Yc: torch.Tensor, compiled: bool = False):
+        """(near rows, their reference, their prefix end P): row i is evaluated against the first
+        ``P_i`` centres of its reference's order, and what that leaves out adds up to at most
+        ``tol`` per latent coordinate.  ``compiled``: the same plan in C (:meth:`_plan_rows`).
 
-        Cluster k is skipped for a query when ``D_k - r_k >= L_k``; the radii ``L_k`` share
-        ``tol`` between the clusters (``sum_k m_k exp(-gamma/2 L_k^2) = tol``), so the skipped
-        clusters contribute at most ``tol`` per latent coordinate.  Queries whose bounds summed
-        over all reference groups (coarse) or over the few clusters they would need (fine) stay
-        below ``tol`` skip everything.  Distances come from float32 GEMMs; every comparison is
-        made conservative by a rounding bound ``delta``.
+        Coarse: a query whose bounds summed over the reference groups (``ref_mass *
+        exp(-gamma/2 max(0, |y - R| - ref_radius)^2)``) stay below ``tol`` skips everything.  Fine:
+        every cluster's bound ``m_k exp(-gamma/2 max(0, D_k - r_k)^2)``; in the order of the
+        query's reference (nearest cluster's reference), the trailing clusters whose bounds sum to
+        at most ``tol`` are left out.  Distances come from float32 GEMMs and every bound is made
+        conservative for their rounding (and for the float32 exponentials: raised by 5e-5
+        relative; underflow below 1e-38 per cluster is far below the 1e-5 ``tol`` margin).
         """
+        if compiled:
+            return self._plan_rows(Yc)[:3]
         Y32 = Yc.float()
         yy = (Y32 * Y32).sum(1, keepdim=True)
         G2 = torch.addmm(self.R2_32[None, :], Y32, self.R32.T, alpha=-2.0).add_(yy)
         G2.sub_(self._delta(yy, self.R2_32)).clamp_min_(0.0)
-        lbg = (G2.sqrt_() - self.ref_radius32).clamp_min_(0.0)
-        far = lbg.square_().mul_(-0.5 * self.gamma).exp_().mul_(self.ref_mass32).sum(1) <= self.tol * (1 - 1e-5)
-        cand = (~far).nonzero().squeeze(1)
+        lbg = (G2.sqrt_().mul_(1 - 2e-6) - self.ref_radius32).clamp_min_(0.0)
+        bound = lbg.square_().mul_(-0.5 * self.gamma).exp_().mul_(self.ref_mass32 * (1 + 5e-5)).double().sum(1)
+        cand = (bound > self.tol * (1 - 1e-5)).nonzero().squeeze(1)
         if cand.numel() == 0:
-            return cand, None, None
+            return cand, cand.clone(), cand.clone()
         yc = yy.index_select(0, cand)
         D2 = torch.addmm(self.C2_32[None, :], Y32.index_select(0, cand), self.C32.T, alpha=-2.0).add_(yc)
-        if amx:
-            return self._plan_amx(cand, D2, yc)
-        D2.sub_(self._delta(yc, self.C2_32)).clamp_min_(0.0)  # a lower bound on the true D2
-        need = D2 < self.thresh2_32
-        cnt = need.sum(1)
-        few = ((cnt > 0) & (cnt <= max(1, self.n_clusters // 4))).nonzero().squeeze(1)
-        if few.numel():
-            lb = (D2.index_select(0, few).sqrt() - self.r32).clamp_min_(0.0)
-            total = lb.square_().mul_(-0.5 * self.gamma).exp_().mul_(self.mass32).sum(1)
-            gone = few[total <= self.tol * (1 - 1e-5)]
-            cnt[gone] = 0
-        keep = (cnt > 0).nonzero().squeeze(1)
-        return cand[keep], D2.index_select(0, keep), need.index_select(0, keep)
+        ref = self.cluster_ref[D2.argmin(1)]
+        lb = D2.sub_(self._delta(yc, self.C2_32)).clamp_min_(0.0).sqrt_().mul_(1 - 2e-6).sub_(self.r32).clamp_min_(0.0)
+        b = lb.square_().mul_(-0.5 * self.gamma).exp_().mul_(self.mass32 * (1 + 5e-5))   # (n, k) bounds
+        b = b.gather(1, self._corder.index_select(0, ref)).double()                    # in ref order
+        suffix = b.flip(1).cumsum(1).flip(1)                                             # non-increasing
+        n_kept = (suffix > self.tol * (1 - 1e-5)).sum(1)                                 # leading clusters kept
+        ends = self._ends_at.index_select(0, ref).gather(1, (n_kept - 1).clamp_min(0)[:, None]).squeeze(1)
+        P = torch.where(n_kept > 0, ends, 0)
+        keep = (P > 0).nonzero().squeeze(1)
+        return cand[keep], ref[keep], P[keep]
 
-    def _plan_amx(self, cand, D2, yc):
-        """The fine plan in one compiled pass over D2 (same bounds as :meth:`_plan`)."""
-        n = cand.numel()
-        ref, P, cnt = (torch.empty(n, dtype=torch.int64) for _ in range(3))
-        D2, yc = D2.contiguous(), yc.reshape(-1).contiguous()
-        k = self.n_clusters
-        few = max(1, k // 4)
-        tolf = float(torch.tensor(self.tol * (1 - 1e-5), dtype=torch.float32))
+    def _plan_rows(self, Yc: torch.Tensor):
+        """The plan of :meth:`_plan` in one compiled pass (``handopt_plan_rows``), split over the
+        threads, with the AMX kernel's rows of the kept queries: (near, ref, P, U3), U3 (n, 3K)
+        bfloat16 for all n rows of Yc (filled where P > 0)."""
+        n = Yc.shape[0]
+        Yc = Yc.contiguous()
+        ref, P = torch.empty(n, dtype=torch.int64), torch.empty(n, dtype=torch.int64)
+        Kw = self._amx_width
+        U3 = torch.empty(n, 3 * Kw, dtype=torch.bfloat16)
+        RT, r2, rrad, rmass = self._plan_refs
+        CT, c2, rad, mass = self._plan_clusters
+        tol = self.tol * (1 - 1e-5)
 
         def part(a, b):
-            _AMX_PLAN(D2.data_ptr() + 4 * a * k, b - a, k, yc.data_ptr() + 4 * a, self._thr_amx.data_ptr(),
-                      self.cluster_ref.data_ptr(), self._ends32.data_ptr(), ref.data_ptr() + 8 * a,
-                      P.data_ptr() + 8 * a, cnt.data_ptr() + 8 * a, self.C2_32.data_ptr(), self.r32.data_ptr(),
-                      self.mass32.data_ptr(), self.gamma, tolf, few)
+            rc = _PLAN_ROWS(Yc.data_ptr() + 8 * a * self.D, b - a, self.D, RT.data_ptr(), RT.shape[1], r2.data_ptr(),
+                            rrad.data_ptr(), rmass.data_ptr(), CT.data_ptr(), CT.shape[1], self.n_clusters,
+                            c2.data_ptr(), rad.data_ptr(), mass.data_ptr(), self.cluster_ref.data_ptr(),
+                            self._corder.data_ptr(), self._ends_at32.data_ptr(), self.R.data_ptr(), self.gamma, tol,
+                            Kw, ref.data_ptr() + 8 * a, P.data_ptr() + 8 * a, U3.data_ptr() + 2 * 3 * Kw * a)
+            if rc != 0:
+                raise MemoryError("the compiled plan could not allocate its buffers")
 
-        _split_rows(part, n)
-        keep = (cnt > 0).nonzero().squeeze(1)
-        return cand[keep], ref[keep], P[keep]
+        _split_rows(part, n, min_rows=512)
+        near = (P > 0).nonzero().squeeze(1)
+        return near, ref[near], P[near], U3
 
     @staticmethod
     def _delta(yy: torch.Tensor, cc: torch.Tensor) -> torch.Tensor:
@@ -1024,36 +1106,31 @@ class FastProjector:
         return (yy + cc[None, :]).mul_(1e-5).add_(1e-6)
 
     def _ref_tables(self, ref: int):
-        """(V, W, end, VT, Wp, VB) for reference point ``ref``, cached.
-
-        The clusters are ordered by their lower-bound distance from the reference, so that the
-        clusters a block of queries near it needs form (nearly) a prefix: ``V`` (N, D+1) float32
-        holds ``[v_n, -gamma/2 |v_n|^2]`` with ``v_n = y_n - R_ref`` in that order, ``W`` (3, N)
-        the weights ``[a_n1, a_n2, max_j |a_nj|]``, ``end[k]`` the end column of cluster k; ``VT``
-        V in the fused kernel's tiles, ``VB`` in the AMX kernel's (None without it), ``Wp`` W
-        zero-padded to whole tiles.
+        """Tables for reference point ``ref`` (cached): a dict with ``cols`` (the training poses in
+        the reference's cluster order), for the GEMM and fused kernels ``V`` (N, D+1+pad) float32
+        rows ``[v_n, -gamma/2 |v_n|^2, 0...]`` with ``v_n = y_n - R_ref``, ``W`` (3, N) float64
+        weights ``[a_n1, a_n2, max_j |a_nj|]``, ``VT`` V in the fused kernel's tiles and ``Wp`` W
+        zero-padded to whole tiles; with the AMX kernel also ``VB``, the AMX tiles of
+        ``[log2(e) v_n, -gamma/2 log2(e) |v_n|^2, 1, 0...]``, and ``W32`` (2, 16 tiles) float32.
         """
         t = self._ref_cache.get(ref)
-        amx = self.native and _load_amx() is not None
-        if t is not None and amx and t[5] is None:  # built for another kernel: add the AMX tiles
-            VB = _amx_tiles(t[0])
-            t = (*t[:4], torch.nn.functional.pad(t[1], (0, VB.shape[0] * 16 - t[1].shape[1])).contiguous(), VB)
-            self._ref_cache[ref] = t
         if t is None:
-            Rr = self.R[ref]
-            corder = self._corder[ref]
-            cols = torch.cat([torch.arange(int(self.starts[k]), int(self.starts[k + 1])) for k in corder.tolist()])
-            end = self._ends[ref]
-            v = self.Y[cols] - Rr
-            V = torch.cat([v, -0.5 * self.gamma * (v * v).sum(1, keepdim=True)], 1).float()
-            V = torch.nn.functional.pad(V, (0, self._pad)).contiguous()  # zero columns: GEMM-friendly width
+            cols = torch.cat([torch.arange(int(self.starts[k]), int(self.starts[k + 1]))
+                              for k in self._corder[ref].tolist()])
+            v = self.Y[cols] - self.R[ref]
+            vv = -0.5 * self.gamma * (v * v).sum(1, keepdim=True)
+            V = torch.nn.functional.pad(torch.cat([v, vv], 1).float(), (0, self._pad)).contiguous()
             W = self.W[:, cols].contiguous()
-            VB = _amx_tiles(V) if amx else None                        # AMX layout (bf16 x 3)
-            VT = _tiles(V)                                             # fused-kernel layout
-            ntiles = VB.shape[0] if amx else VT.shape[0]
-            Wp = torch.nn.functional.pad(W, (0, ntiles * 16 - W.shape[1])).contiguous()
-            t = (V, W, end, VT, Wp, VB)
+            VT = _tiles(V)
+            Wp = torch.nn.functional.pad(W, (0, VT.shape[0] * 16 - W.shape[1])).contiguous()
+            t = {"cols": cols, "V": V, "W": W, "VT": VT, "Wp": Wp, "v": v, "vv": vv}
             self._ref_cache[ref] = t
+        if "VB" not in t and self.native and _load_amx() is not None:
+            log2e = 1.0 / math.log(2.0)
+            Va = torch.cat([t["v"] * log2e, t["vv"] * log2e, torch.ones(t["v"].shape[0], 1, dtype=torch.float64)], 1)
+            Va = torch.nn.functional.pad(Va, (0, self._amx_width - Va.shape[1])).float()
+            t["VB"] = _amx_tiles(Va)
+            t["W32"] = torch.nn.functional.pad(t["W"][:2].float(), (0, t["VB"].shape[0] * 16 - t["W"].shape[1])).contiguous()
         return t
 
     # -- projection -----------------------------------------------------------------------
@@ -1082,71 +1159,49 @@ class FastProjector:
 
     def _project_chunk(self, Yc: torch.Tensor, out: torch.Tensor):
         if self.native and _load_amx() is not None:
-            near, ref, Pi = self._plan(Yc, amx=True)
-            return self._project_chunk_amx(Yc, out, near, ref, Pi) if near.numel() else (0, 0)
-        near, D2, need_near = self._plan(Yc)
+            near, ref, P, U3 = self._plan_rows(Yc)
+            return self._project_chunk_amx(out, near, ref, P, U3) if near.numel() else (0, 0)
+        near, ref, P = self._plan(Yc)
         if near.numel() == 0:
             return 0, 0
         g = self.gamma
-        nearest = D2.argmin(1)
-        key = self.cluster_ref[nearest] * self.n_clusters + nearest  # by reference, then nearest cluster
-        o = torch.argsort(key, stable=True)
-        rows_all = near[o]
-        ref_all = self.cluster_ref[nearest[o]]
+        # by reference, then by prefix, so that a block's GEMM (the longest prefix in the block)
+        # wastes little
+        o = torch.argsort(ref * (self.N + 1) + P, stable=True)
+        rows_all, ref_all, P_all = near[o], ref[o], P[o]
         pairs = 0
         tasks = []
         change = (torch.nonzero(ref_all[1:] != ref_all[:-1]).squeeze(1) + 1).tolist()
         seg = [0] + change + [rows_all.numel()]
         for a, b in zip(seg[:-1], seg[1:]):
-            ref = int(ref_all[a])
-            V, W, end, VT, Wp, _ = self._ref_tables(ref)
-            rows_g = rows_all[a:b]
-            u = Yc.index_select(0, rows_g) - self.R[ref]
+            r = int(ref_all[a])
+            t = self._ref_tables(r)
+            rows_g, Pi = rows_all[a:b], P_all[a:b]
+            u = Yc.index_select(0, rows_g) - self.R[r]
             U = torch.cat([(g * u).float(), torch.ones(rows_g.numel(), 1), torch.zeros(rows_g.numel(), self._pad)], 1)
             fac = torch.exp(-0.5 * g * (u * u).sum(1, keepdim=True))
-            need_g = need_near.index_select(0, o[a:b])
-            # each row needs the prefix up to its farthest needed cluster; sort rows by it so a
-            # block's GEMM (the longest prefix in the block) wastes little
-            Pi = torch.where(need_g, end[None, :], 0).max(1).values
-            po = torch.argsort(Pi, stable=True)
-            rows_g, Pi, u, fac = rows_g[po], Pi[po], u[po], fac[po]
-            U = U[po]
             for s in range(0, rows_g.numel(), self.block):
                 e = min(rows_g.numel(), s + self.block)
-                P = int(Pi[e - 1])
-                if P == 0:
-                    continue
-                tasks.append((U[s:e], V, W, P, rows_g[s:e], fac[s:e], VT, Wp))
-                pairs += (e - s) * P
+                Pb = int(Pi[e - 1])
+                tasks.append((U[s:e], t["V"], t["W"], Pb, rows_g[s:e], fac[s:e], t["VT"], t["Wp"]))
+                pairs += (e - s) * Pb
         self._run_blocks(tasks, out)
         return pairs, int(near.numel())
 
-    def _project_chunk_amx(self, Yc, out, near, ref, Pi):
-        """The AMX path: rows sorted by (reference, prefix), their kernel inputs built in one
-        compiled pass, then one kernel call per (reference, share of a worker thread), each group
-        of 32 queries with its own prefix of centres."""
-        for r in torch.bincount(ref, minlength=self.R.shape[0]).nonzero().squeeze(1).tolist():
-            self._ref_tables(r)
+    def _project_chunk_amx(self, out, near, ref, Pi, U3all):
+        """The AMX path: rows sorted by (reference, prefix), then one kernel call per (reference,
+        share of a worker thread), each group of 32 queries with its own prefix of centres."""
+        tables = {r: self._ref_tables(r) for r in torch.unique(ref).tolist()}
         o = torch.argsort(ref * (self.N + 1) + Pi, stable=True)  # by reference, then prefix
         rows, ref, Pi = near[o].contiguous(), ref[o].contiguous(), Pi[o]
         n = rows.numel()
-        Kw = self.D + 1 + self._pad
-        U3 = torch.empty(n, 3 * Kw, dtype=torch.bfloat16)
-        ss = torch.empty(n, dtype=torch.float64)
-        Yc = Yc.contiguous()
-
-        def part(a, b):
-            _AMX_ROWS(Yc.data_ptr(), self.D, rows.data_ptr() + 8 * a, b - a, self.R.data_ptr(), ref.data_ptr() + 8 * a,
-                      self.gamma, Kw, U3.data_ptr() + 2 * 3 * Kw * a, ss.data_ptr() + 8 * a)
-
-        _split_rows(part, n)
-        fac = ss.mul_(-0.5 * self.gamma).exp_()
+        U3 = U3all.index_select(0, rows)
         change = (torch.nonzero(ref[1:] != ref[:-1]).squeeze(1) + 1).tolist()
         seg = [0] + change + [n]
         threads = max(1, torch.get_num_threads())
         tasks, pairs = [], 0
         for a, b in zip(seg[:-1], seg[1:]):
-            VB, Wp = self._ref_cache[int(ref[a])][5], self._ref_cache[int(ref[a])][4]
+            t = tables[int(ref[a])]
             ng = -(-(b - a) // 32)
             Pg = torch.nn.functional.pad(Pi[a:b], (0, ng * 32 - (b - a))).reshape(ng, 32).max(1).values
             gt = (Pg + 31) // 32 * 2                                  # even tile counts
@@ -1157,20 +1212,20 @@ class FastProjector:
             for c0, c1 in zip(cuts[:-1], cuts[1:]):
                 if c1 > c0:
                     r0, r1 = a + 32 * c0, min(b, a + 32 * c1)
-                    tasks.append((r0, r1, VB, gt[c0:c1], Wp))
+                    tasks.append((r0, r1, t["VB"], gt[c0:c1], t["W32"]))
         res = torch.empty(n, 2, dtype=torch.float64)
 
-        def run(t):
-            r0, r1, VB, gt, Wp = t
-            res[r0:r1] = _amx(U3[r0:r1], VB, gt, Wp)
+        def run(task):
+            r0, r1, VB, gt, W32 = task
+            res[r0:r1] = _amx(U3[r0:r1], VB, gt, W32)
 
         if threads <= 1 or len(tasks) < 2:
-            for t in tasks:
-                run(t)
+            for task in tasks:
+                run(task)
         else:
             for _ in _pool().map(run, tasks):
                 pass
-        out[rows, :2] = res.mul_(fac[:, None])
+        out[rows, :2] = res
         return pairs, n
 
     def _run_blocks(self, tasks, out: torch.Tensor) -> None:
