@@ -324,6 +324,32 @@ static inline uint16_t bf16_rne(float x) {  /* float32 -> bfloat16, round to nea
     return (uint16_t)(b >> 16);
 }
 static inline float bf16_f(uint16_t h) { const uint32_t b = (uint32_t)h << 16; float x; memcpy(&x, &b, 4); return x; }
+/* x (16 float32) = h + m + l in bfloat16 (each part the round-to-nearest-even of the remainder). */
+static inline void bf16x3_16(const __m512 x, uint16_t* h, uint16_t* m, uint16_t* l, const __mmask16 k) {
+    const __m256i hb = (__m256i)_mm512_cvtneps_pbh(x);
+    const __m512 r = _mm512_sub_ps(x, _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_cvtepu16_epi32(hb), 16)));
+    const __m256i mb = (__m256i)_mm512_cvtneps_pbh(r);
+    const __m512 r2 = _mm512_sub_ps(r, _mm512_castsi512_ps(_mm512_slli_epi32(_mm512_cvtepu16_epi32(mb), 16)));
+    const __m256i lb = (__m256i)_mm512_cvtneps_pbh(r2);
+    _mm256_mask_storeu_epi16(h, k, hb); _mm256_mask_storeu_epi16(m, k, mb); _mm256_mask_storeu_epi16(l, k, lb);
+}
+/* One row of the AMX kernel's U3 (3K bf16, K >= D + 2, K % 16 == 0): the split of [gamma u, 1,
+   -gamma/2 log2(e) |u|^2, 0 ...] for u = y - r (float64). */
+static inline void amx_row(const double* y, const double* r, int64_t D, double gamma, int64_t K, uint16_t* o) {
+    float x[16 * 64] __attribute__((aligned(64)));  /* K <= 1024 */
+    __m512d ss = _mm512_setzero_pd();
+    const __m512d g = _mm512_set1_pd(gamma);
+    for (int64_t d = 0; d < D; d += 8) {
+        const __mmask8 m = D - d >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << (D - d)) - 1u);
+        const __m512d u = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, y + d), _mm512_maskz_loadu_pd(m, r + d));
+        ss = _mm512_fmadd_pd(u, u, ss);
+        _mm256_mask_storeu_ps(x + d, m, _mm512_cvtpd_ps(_mm512_mul_pd(g, u)));
+    }
+    for (int64_t d = D; d < K; ++d) x[d] = 0.0f;
+    x[D] = 1.0f;
+    x[D + 1] = (float)(-0.5 * gamma * 1.4426950408889634 * _mm512_reduce_add_pd(ss));
+    for (int64_t d = 0; d < K; d += 16) bf16x3_16(_mm512_load_ps(x + d), o + d, o + K + d, o + 2 * K + d, (__mmask16)0xFFFF);
+}
 /* Bounds of 16 clusters (or reference groups) on what their members add to either latent
    coordinate, from float32 squared distances dv = |y|^2 + c2 - 2 y.c: b = mass exp(-gamma/2 lb^2),
    lb = max(0, sqrt(max(0, dv - (yy + c2) 1e-5 - 1e-6)) (1 - 2e-6) - rad), i.e. the float32 rounding
@@ -342,17 +368,17 @@ static inline __m512 plan_bounds16(const __m512 dv, const __m512 yv, const __m51
 /* The plan of n query rows Y (float64, centred, row stride D), and the AMX kernel's rows for them.
    Tables (float32): RT (D, nr) the reference points by columns with r2 = |R|^2, rrad, rmass (the
    reference groups' radii and masses), nr % 16 == 0, padded columns with r2 = 1e30 and mass 0; CT
-   (D, kp) the cluster centres likewise with c2, rad, mass, kp % 64 == 0; k real clusters, cref
-   their references, corder (n_ref, k) each reference's cluster order and ends (n_ref, k) int32
+   (D, kp) the cluster centres likewise with c2, rad, mass, kp % 128 == 0; k real clusters, cref
+   their references, corder (n_ref, k) int32 each reference's cluster order and ends (n_ref, k) int32
    the end column of the cluster at each position of it.  Per row: a row whose bounds summed over
    the reference groups are at most tol skips everything (P = 0); otherwise ref = cref of the
    nearest cluster, and in ref's order the trailing clusters whose bounds sum (float64) to at most
    tol are left out: P = the end column of the last cluster kept (0: none).  Rows with P > 0 get
    U3 (3K bf16, K >= D + 2) = the bf16 x 3 split of [gamma u, 1, -gamma/2 log2(e) |u|^2, 0 ...],
-   u = y - R[ref] (float64 R (n_ref, D)).  Returns 0, or 2 when out of memory. */
+   u = y - R[ref] (float64 R (n_ref, D)).  Returns 0, 1 on bad sizes, or 2 when out of memory. */
 int handopt_plan_rows(const double* Y, int64_t n, int64_t D, const float* RT, int64_t nr, const float* r2,
                       const float* rrad, const float* rmass, const float* CT, int64_t kp, int64_t k, const float* c2,
-                      const float* rad, const float* mass, const int64_t* cref, const int64_t* corder,
+                      const float* rad, const float* mass, const int64_t* cref, const int32_t* corder,
                       const int32_t* ends, const double* R, float gamma, double tol, int64_t K,
                       int64_t* ref, int64_t* P, uint16_t* U3) {
     float* y32 = (float*)malloc((size_t)D * sizeof(float));
@@ -360,19 +386,33 @@ int handopt_plan_rows(const double* Y, int64_t n, int64_t D, const float* RT, in
     float* b = (float*)aligned_alloc(64, (size_t)kp * sizeof(float));
     if (y32 == NULL || d2 == NULL || b == NULL) { free(y32); free(d2); free(b); return 2; }
     const __m512 ng = _mm512_set1_ps(-0.5f * gamma);
-    const double log2e = 1.4426950408889634;
+    if (K % 16 || K > 1024 || K < D + 2) { free(y32); free(d2); free(b); return 1; }
     for (int64_t i = 0; i < n; ++i) {
         const double* y = Y + i * D;
-        double yyd = 0.0;
-        for (int64_t d = 0; d < D; ++d) { y32[d] = (float)y[d]; yyd += (double)y32[d] * (double)y32[d]; }
-        const float yyf = (float)yyd;
+        __m512d yq = _mm512_setzero_pd();
+        for (int64_t d = 0; d < D; d += 8) {
+            const __mmask8 m = D - d >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << (D - d)) - 1u);
+            const __m256 f = _mm512_cvtpd_ps(_mm512_maskz_loadu_pd(m, y + d));
+            _mm256_mask_storeu_ps(y32 + d, m, f);
+            const __m512d fd = _mm512_cvtps_pd(f);
+            yq = _mm512_fmadd_pd(fd, fd, yq);
+        }
+        const float yyf = (float)_mm512_reduce_add_pd(yq);
         const __m512 yv = _mm512_set1_ps(yyf);
         ref[i] = -1; P[i] = 0;
         /* coarse: the reference groups */
         double coarse = 0.0;
         for (int64_t j = 0; j < nr; j += 16) {
-            __m512 acc = _mm512_setzero_ps();
-            for (int64_t d = 0; d < D; ++d) acc = _mm512_fmadd_ps(_mm512_set1_ps(y32[d]), _mm512_loadu_ps(RT + d * nr + j), acc);
+            __m512 c0 = _mm512_setzero_ps(), c1 = c0, c2v = c0, c3 = c0;
+            int64_t d = 0;
+            for (; d + 4 <= D; d += 4) {
+                c0 = _mm512_fmadd_ps(_mm512_set1_ps(y32[d]), _mm512_loadu_ps(RT + d * nr + j), c0);
+                c1 = _mm512_fmadd_ps(_mm512_set1_ps(y32[d + 1]), _mm512_loadu_ps(RT + (d + 1) * nr + j), c1);
+                c2v = _mm512_fmadd_ps(_mm512_set1_ps(y32[d + 2]), _mm512_loadu_ps(RT + (d + 2) * nr + j), c2v);
+                c3 = _mm512_fmadd_ps(_mm512_set1_ps(y32[d + 3]), _mm512_loadu_ps(RT + (d + 3) * nr + j), c3);
+            }
+            for (; d < D; ++d) c0 = _mm512_fmadd_ps(_mm512_set1_ps(y32[d]), _mm512_loadu_ps(RT + d * nr + j), c0);
+            const __m512 acc = _mm512_add_ps(_mm512_add_ps(c0, c1), _mm512_add_ps(c2v, c3));
             const __m512 rr = _mm512_loadu_ps(r2 + j);
             const __m512 dv = _mm512_fmadd_ps(acc, _mm512_set1_ps(-2.0f), _mm512_add_ps(yv, rr));
             const __m512 bb = plan_bounds16(dv, yv, rr, _mm512_loadu_ps(rrad + j), _mm512_loadu_ps(rmass + j), ng);
@@ -380,55 +420,53 @@ int handopt_plan_rows(const double* Y, int64_t n, int64_t D, const float* RT, in
                     + _mm512_reduce_add_pd(_mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(bb), 1))));
         }
         if (coarse <= tol) continue;
-        /* fine: every cluster, 64 at a time */
+        /* fine: every cluster, 128 at a time (8 independent FMA chains) */
         __m512 vmin = _mm512_set1_ps(3.0e38f);
-        for (int64_t j = 0; j < kp; j += 64) {
-            __m512 a0 = _mm512_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;
+        for (int64_t j = 0; j < kp; j += 128) {
+            __m512 a[8];
+            for (int q = 0; q < 8; ++q) a[q] = _mm512_setzero_ps();
             for (int64_t d = 0; d < D; ++d) {
                 const __m512 yd = _mm512_set1_ps(y32[d]);
                 const float* c = CT + d * kp + j;
-                a0 = _mm512_fmadd_ps(yd, _mm512_loadu_ps(c), a0);
-                a1 = _mm512_fmadd_ps(yd, _mm512_loadu_ps(c + 16), a1);
-                a2 = _mm512_fmadd_ps(yd, _mm512_loadu_ps(c + 32), a2);
-                a3 = _mm512_fmadd_ps(yd, _mm512_loadu_ps(c + 48), a3);
+                for (int q = 0; q < 8; ++q) a[q] = _mm512_fmadd_ps(yd, _mm512_loadu_ps(c + 16 * q), a[q]);
             }
-            const __m512 acc[4] = {a0, a1, a2, a3};
-            for (int q = 0; q < 4; ++q) {
+            for (int q = 0; q < 8; ++q) {
                 const int64_t jj = j + 16 * q;
                 const __m512 cc = _mm512_loadu_ps(c2 + jj);
-                const __m512 dv = _mm512_fmadd_ps(acc[q], _mm512_set1_ps(-2.0f), _mm512_add_ps(yv, cc));
+                const __m512 dv = _mm512_fmadd_ps(a[q], _mm512_set1_ps(-2.0f), _mm512_add_ps(yv, cc));
                 _mm512_store_ps(d2 + jj, dv);
                 vmin = _mm512_min_ps(vmin, dv);
                 _mm512_store_ps(b + jj, plan_bounds16(dv, yv, cc, _mm512_loadu_ps(rad + jj), _mm512_loadu_ps(mass + jj), ng));
             }
         }
-        const float dmin = _mm512_reduce_min_ps(vmin);
+        const __m512 dmin = _mm512_set1_ps(_mm512_reduce_min_ps(vmin));
         int64_t best = 0;
-        while (best < k - 1 && d2[best] != dmin) ++best;
-        const int64_t r = cref[best];
-        const int64_t* co = corder + r * k;
+        for (int64_t j = 0; j < kp; j += 16) {
+            const __mmask16 m = _mm512_cmp_ps_mask(_mm512_load_ps(d2 + j), dmin, _CMP_EQ_OQ);
+            if (m) { best = j + __builtin_ctz((unsigned)m); break; }
+        }
+        const int64_t r = cref[best < k ? best : 0];
+        const int32_t* co = corder + r * k;
+        /* the trailing clusters in r's order, 16 at a time while their bounds stay within tol */
         double s = 0.0;
-        int64_t p = 0;
-        for (int64_t pos = k - 1; pos >= 0; --pos) {
-            s += (double)b[co[pos]];
-            if (s > tol) { p = ends[r * k + pos]; break; }
+        int64_t p = 0, pos = k;
+        while (pos > 0) {
+            const int64_t lo = pos >= 16 ? pos - 16 : 0;
+            const __mmask16 m = (__mmask16)((1u << (pos - lo)) - 1u);
+            const __m512 v = _mm512_mask_i32gather_ps(_mm512_setzero_ps(), m, _mm512_maskz_loadu_epi32(m, co + lo), b, 4);
+            const double tot = _mm512_reduce_add_pd(_mm512_cvtps_pd(_mm512_castps512_ps256(v)))
+                             + _mm512_reduce_add_pd(_mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(v), 1))));
+            if (s + tot <= tol) { s += tot; pos = lo; continue; }
+            for (int64_t q = pos - 1; q >= lo; --q) {
+                s += (double)b[co[q]];
+                if (s > tol) { p = ends[r * k + q]; break; }
+            }
+            if (p == 0) p = ends[r * k + lo];  /* rounding between the two sums: keep the block */
+            break;
         }
         ref[i] = r; P[i] = p;
         if (p == 0) continue;
-        const double* rp = R + r * D;
-        uint16_t* o = U3 + i * 3 * K;
-        double ss = 0.0;
-        for (int64_t d = 0; d < D; ++d) { const double u = y[d] - rp[d]; ss += u * u; }
-        for (int64_t d = 0; d < K; ++d) {
-            float x = 0.0f;
-            if (d < D) x = (float)(gamma * (y[d] - rp[d]));
-            else if (d == D) x = 1.0f;
-            else if (d == D + 1) x = (float)(-0.5 * gamma * log2e * ss);
-            const uint16_t h = bf16_rne(x);
-            const float rem = x - bf16_f(h);
-            const uint16_t m = bf16_rne(rem);
-            o[d] = h; o[K + d] = m; o[2 * K + d] = bf16_rne(rem - bf16_f(m));
-        }
+        amx_row(y, R + r * D, D, gamma, K, U3 + i * 3 * K);
     }
     free(y32); free(d2); free(b);
     return 0;
@@ -476,8 +514,9 @@ static inline void amx_flush(float* a32, double* ac) {
         }
     memset(a32, 0, 32 * 32 * sizeof(float));
 }
-/* out[i, 0..1] = sum_n 2^(U[i] . V_n) W[0..1, n] over the first gtiles[i / 32] tiles of 16 centres.
-   U3 (B, 3K) bf16 rows [Uh Um Ul], K % 32 == 0; VB (ntiles, 3K/32, 16, 16, 2) bf16 with
+/* out[rows[i], 0..1] (row stride ldo) = sum_n 2^(U[rows[i]] . V_n) W[0..1, n] over the first
+   gtiles[i / 32] tiles of 16 centres, i < B.  U3 bf16 rows [Uh Um Ul] of width K3 = 3K, K % 32 == 0
+   (copied group by group into a zero-padded buffer); VB (ntiles, 3K/32, 16, 16, 2) bf16 with
    [t][c][r][j][p] = V3[16 t + j][32 c + 2 r + p] for V3 = [Vh Vm Vl] (the tile unit's
    pair-interleaved layout); gtiles: one even count per group of 32 rows; W (2, ldw) float32,
    ldw >= 16 max(gtiles), zero where padded; U . V_n <= 0 where it matters (larger values are
@@ -486,10 +525,10 @@ static inline void amx_flush(float* a32, double* ac) {
    parts it multiplies (36 tile loads per 48 products); software-pipelined across steps and
    groups: while the tiles accumulate one step, the vector units exponentiate the previous one and
    accumulate it in float32, 16 lanes per weight, which go to the float64 sums every FLUSH
-   tiles (so a float32 sum never holds more than 16 terms).  A last group of fewer than 32 rows
-   is copied into a zero-padded buffer.  Returns 0, or 1 on bad sizes, 2 when out of memory. */
-int handopt_amx(const uint16_t* U3, int64_t B, int64_t K3, const uint16_t* VB, const int64_t* gtiles,
-                const float* W, int64_t ldw, double* out) {
+   tiles (so a float32 sum never holds more than 16 terms).  Returns 0, or 1 on bad sizes, 2 when
+   out of memory. */
+int handopt_amx(const uint16_t* U3, const int64_t* rows, int64_t B, int64_t K3, const uint16_t* VB,
+                const int64_t* gtiles, const float* W, int64_t ldw, double* out, int64_t ldo) {
     enum { TB = 8, FLUSH = 16 };
     if (B <= 0 || K3 % 96 || K3 <= 0) return 1;
     const int64_t ng = (B + 31) / 32;
@@ -501,14 +540,11 @@ int handopt_amx(const uint16_t* U3, int64_t B, int64_t K3, const uint16_t* VB, c
     if (ldw < 16 * maxt) return 1;
     double* acc = (double*)calloc((size_t)ng * 32 * 32, sizeof(double));
     float* a32 = (float*)aligned_alloc(64, (size_t)ng * 32 * 32 * sizeof(float));
-    uint16_t* tail = NULL;
-    if (acc == NULL || a32 == NULL) { free(acc); free(a32); return 2; }
+    uint16_t* Ub = (uint16_t*)aligned_alloc(64, (size_t)ng * 32 * K3 * sizeof(uint16_t));
+    if (acc == NULL || a32 == NULL || Ub == NULL) { free(acc); free(a32); free(Ub); return 2; }
     memset(a32, 0, (size_t)ng * 32 * 32 * sizeof(float));
-    if (B % 32) {
-        tail = (uint16_t*)calloc((size_t)32 * K3, sizeof(uint16_t));
-        if (tail == NULL) { free(acc); free(a32); return 2; }
-        memcpy(tail, U3 + (ng - 1) * 32 * K3, (size_t)(B % 32) * K3 * sizeof(uint16_t));
-    }
+    for (int64_t i = 0; i < B; ++i) memcpy(Ub + i * K3, U3 + rows[i] * K3, (size_t)K3 * sizeof(uint16_t));
+    memset(Ub + B * K3, 0, (size_t)(ng * 32 - B) * K3 * sizeof(uint16_t));
     handopt_tilecfg cfg;
     memset(&cfg, 0, sizeof cfg);
     cfg.palette = 1;
@@ -528,7 +564,7 @@ int handopt_amx(const uint16_t* U3, int64_t B, int64_t K3, const uint16_t* VB, c
         for (int64_t g = 0; g < ng; ++g) {
             const int64_t te = tb + TB < gtiles[g] ? tb + TB : gtiles[g];
             if (te <= tb) continue;
-            const uint16_t* ua = (tail != NULL && g == ng - 1) ? tail : U3 + g * 32 * K3;
+            const uint16_t* ua = Ub + g * 32 * K3;
             const uint16_t* ub = ua + 16 * K3;
             for (int64_t t = tb; t < te; t += 2) {
                 const uint16_t* va = VB + t * nk * 512;
@@ -573,11 +609,11 @@ int handopt_amx(const uint16_t* U3, int64_t B, int64_t K3, const uint16_t* VB, c
     _tile_release();
     for (int64_t i = 0; i < B; ++i)
         for (int k = 0; k < 2; ++k)
-            out[2 * i + k] = _mm512_reduce_add_pd(_mm512_add_pd(_mm512_loadu_pd(acc + i * 32 + 16 * k),
-                                                                _mm512_loadu_pd(acc + i * 32 + 16 * k + 8)));
+            out[rows[i] * ldo + k] = _mm512_reduce_add_pd(_mm512_add_pd(_mm512_loadu_pd(acc + i * 32 + 16 * k),
+                                                                        _mm512_loadu_pd(acc + i * 32 + 16 * k + 8)));
     free(acc);
     free(a32);
-    free(tail);
+    free(Ub);
     return 0;
 }
 """
@@ -687,15 +723,15 @@ def _load_amx():
         _AMX_TRIED = True
     if (os.environ.get("HANDOPT_NATIVE", "1") == "0" or os.environ.get("HANDOPT_AMX", "1") == "0"
             or platform.system() != "Linux" or platform.machine() not in ("x86_64", "AMD64")
-            or not {"amx_bf16", "amx_tile", "avx512f"} <= _cpu_flags()):
+            or not {"amx_bf16", "amx_tile", "avx512f", "avx512_bf16"} <= _cpu_flags()):
         return None
     with _LIB_LOCK:
         lib = _compile(_AMX_SOURCE, "amx", ("-mamx-tile", "-mamx-bf16"), ("-lm",))
         if lib is None or lib.handopt_amx_init() != 1:
             return None
         fn = lib.handopt_amx
-        fn.argtypes = [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
-                       ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p]
+        fn.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_void_p,
+                       ctypes.c_void_p, ctypes.c_int64, ctypes.c_void_p, ctypes.c_int64]
         fn.restype = ctypes.c_int
         if not _self_test_amx(fn):
             return None
@@ -782,12 +818,18 @@ def _amx(U3: torch.Tensor, VB: torch.Tensor, gtiles: torch.Tensor, W: torch.Tens
     out = torch.empty(B, 2, dtype=torch.float64)
     if B == 0:
         return out
-    rc = _AMX(U3.data_ptr(), B, U3.shape[1], VB.data_ptr(), gtiles.data_ptr(), W.data_ptr(), W.shape[1],
-              out.data_ptr())
+    _amx_call(U3, torch.arange(B), VB, gtiles, W, out)
+    return out
+
+
+def _amx_call(U3, rows, VB, gtiles, W, out) -> None:
+    """The AMX kernel on rows ``rows`` (int64) of U3, results into those rows of ``out`` (float64,
+    two columns used, contiguous); arguments as for :func:`_amx`, not checked here."""
+    rc = _AMX(U3.data_ptr(), rows.data_ptr(), rows.numel(), U3.shape[1], VB.data_ptr(), gtiles.data_ptr(),
+              W.data_ptr(), W.shape[1], out.data_ptr(), out.stride(0))
     if rc != 0:
         raise MemoryError("the AMX projection kernel could not allocate its accumulators") if rc == 2 else \
             RuntimeError(f"the AMX projection kernel refused its arguments (code {rc})")
-    return out
 
 
 def _self_test_amx(fn) -> bool:
@@ -1027,7 +1069,8 @@ class FastProjector:
             return T.contiguous(), pad(sq, 1e30), pad(rad, 0.0), pad(mass, 0.0)
 
         self._plan_refs = cols(self.R32, self.R2_32, self.ref_radius32, self.ref_mass32, 16)
-        self._plan_clusters = cols(self.C32, self.C2_32, self.r32, self.mass32, 64)
+        self._plan_clusters = cols(self.C32, self.C2_32, self.r32, self.mass32, 128)
+        self._corder32 = self._corder.to(torch.int32).contiguous()
         self._amx_width = -(-(D + 2) // 32) * 32       # [v, |v|^2 term, 1] for the AMX tables
         self.stats = {}
 
@@ -1091,10 +1134,11 @@ class FastProjector:
             rc = _PLAN_ROWS(Yc.data_ptr() + 8 * a * self.D, b - a, self.D, RT.data_ptr(), RT.shape[1], r2.data_ptr(),
                             rrad.data_ptr(), rmass.data_ptr(), CT.data_ptr(), CT.shape[1], self.n_clusters,
                             c2.data_ptr(), rad.data_ptr(), mass.data_ptr(), self.cluster_ref.data_ptr(),
-                            self._corder.data_ptr(), self._ends_at32.data_ptr(), self.R.data_ptr(), self.gamma, tol,
+                            self._corder32.data_ptr(), self._ends_at32.data_ptr(), self.R.data_ptr(), self.gamma, tol,
                             Kw, ref.data_ptr() + 8 * a, P.data_ptr() + 8 * a, U3.data_ptr() + 2 * 3 * Kw * a)
             if rc != 0:
-                raise MemoryError("the compiled plan could not allocate its buffers")
+                raise MemoryError("the compiled plan could not allocate its buffers") if rc == 2 else \
+                    RuntimeError(f"the compiled plan refused its arguments (code {rc})")
 
         _split_rows(part, n, min_rows=512)
         near = (P > 0).nonzero().squeeze(1)
@@ -1188,36 +1232,35 @@ class FastProjector:
         self._run_blocks(tasks, out)
         return pairs, int(near.numel())
 
-    def _project_chunk_amx(self, out, near, ref, Pi, U3all):
+    def _project_chunk_amx(self, out, near, ref, Pi, U3):
         """The AMX path: rows sorted by (reference, prefix), then one kernel call per (reference,
-        share of a worker thread), each group of 32 queries with its own prefix of centres."""
-        tables = {r: self._ref_tables(r) for r in torch.unique(ref).tolist()}
+        share of a worker thread), each group of 32 queries with its own prefix of centres; the
+        kernel writes into ``out`` (rows of the chunk) directly."""
         o = torch.argsort(ref * (self.N + 1) + Pi, stable=True)  # by reference, then prefix
-        rows, ref, Pi = near[o].contiguous(), ref[o].contiguous(), Pi[o]
+        rows = near[o].contiguous()
+        ref_s, P_s = ref[o].numpy(), Pi[o].numpy()
         n = rows.numel()
-        U3 = U3all.index_select(0, rows)
-        change = (torch.nonzero(ref[1:] != ref[:-1]).squeeze(1) + 1).tolist()
-        seg = [0] + change + [n]
         threads = max(1, torch.get_num_threads())
+        seg = np.concatenate([[0], np.flatnonzero(ref_s[1:] != ref_s[:-1]) + 1, [n]])
         tasks, pairs = [], 0
-        for a, b in zip(seg[:-1], seg[1:]):
-            t = tables[int(ref[a])]
+        for a, b in zip(seg[:-1].tolist(), seg[1:].tolist()):
+            t = self._ref_tables(int(ref_s[a]))
             ng = -(-(b - a) // 32)
-            Pg = torch.nn.functional.pad(Pi[a:b], (0, ng * 32 - (b - a))).reshape(ng, 32).max(1).values
-            gt = (Pg + 31) // 32 * 2                                  # even tile counts
-            pairs += int((torch.clamp(b - a - 32 * torch.arange(ng), max=32) * gt).sum()) * 16
+            Pg = np.zeros(ng * 32, dtype=np.int64)
+            Pg[:b - a] = P_s[a:b]
+            gt = (Pg.reshape(ng, 32).max(1) + 31) // 32 * 2         # even tile counts per group
+            sizes = np.minimum(b - a - 32 * np.arange(ng), 32)
+            pairs += int((sizes * gt).sum()) * 16
             # split the groups between the threads by work (tiles x rows)
-            cw = torch.cumsum(gt, 0).double()
-            cuts = [0] + [int(torch.searchsorted(cw, cw[-1] * k / threads)) for k in range(1, threads)] + [ng]
+            cw = np.cumsum(gt * sizes)
+            cuts = [0] + np.searchsorted(cw, cw[-1] * np.arange(1, threads) / threads).tolist() + [ng]
             for c0, c1 in zip(cuts[:-1], cuts[1:]):
                 if c1 > c0:
-                    r0, r1 = a + 32 * c0, min(b, a + 32 * c1)
-                    tasks.append((r0, r1, t["VB"], gt[c0:c1], t["W32"]))
-        res = torch.empty(n, 2, dtype=torch.float64)
+                    tasks.append((rows[a + 32 * c0:min(b, a + 32 * c1)], t["VB"], torch.from_numpy(gt[c0:c1].copy()), t["W32"]))
 
         def run(task):
-            r0, r1, VB, gt, W32 = task
-            res[r0:r1] = _amx(U3[r0:r1], VB, gt, W32)
+            r, VB, gt, W32 = task
+            _amx_call(U3, r, VB, gt, W32, out)
 
         if threads <= 1 or len(tasks) < 2:
             for task in tasks:
@@ -1225,7 +1268,6 @@ class FastProjector:
         else:
             for _ in _pool().map(run, tasks):
                 pass
-        out[rows, :2] = res
         return pairs, n
 
     def _run_blocks(self, tasks, out: torch.Tensor) -> None:
