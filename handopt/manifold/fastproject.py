@@ -471,26 +471,32 @@ int handopt_plan_rows(const double* Y, int64_t n, int64_t D, const float* RT, in
     free(y32); free(d2); free(b);
     return 0;
 }
-/* 2^t for t <= 0 (scalef gives 0 far below the float range): t = k + f, |f| <= 1/2, 2^f by a
-   degree-6 polynomial (near-minimax on [-1/2, 1/2], relative error 2e-8 with these float32
-   coefficients). */
+/* 2^t for t <= 0 (scalef gives 0 far below the float range): f = t - floor(t) in [0, 1) in one
+   instruction (vreduceps), 2^f by a degree-6 polynomial (near-minimax on [0, 1), relative error
+   1e-8 with these float32 coefficients, 1e-7 with float32 Horner steps), times 2^floor(t). */
 static inline __m512 amx_exp2_16(const __m512 t) {
-    const __m512 k = _mm512_roundscale_ps(t, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-    const __m512 f = _mm512_sub_ps(t, k);
-    __m512 p = _mm512_set1_ps(1.53375775e-4f);
-    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(1.33998599e-3f));
-    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(9.61851981e-3f));
-    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(5.55032901e-2f));
-    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(2.40226462e-1f));
-    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(6.93147182e-1f));
+    const __m512 f = _mm512_reduce_ps(t, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+    __m512 p = _mm512_set1_ps(2.1690609e-4f);
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(1.24430819e-3f));
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(9.67847276e-3f));
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(5.54835238e-2f));
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(2.402298e-1f));
+    p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(6.93147004e-1f));
     p = _mm512_fmadd_ps(p, f, _mm512_set1_ps(1.0f));
-    return _mm512_scalef_ps(p, k);
+    return _mm512_scalef_ps(p, t);
+}
+/* acc64[0..15] += a (16 float32 lanes, float64 sums). */
+static inline void amx_add64(double* acc64, const __m512 a) {
+    _mm512_storeu_pd(acc64, _mm512_add_pd(_mm512_loadu_pd(acc64), _mm512_cvtps_pd(_mm512_castps512_ps256(a))));
+    _mm512_storeu_pd(acc64 + 8, _mm512_add_pd(_mm512_loadu_pd(acc64 + 8),
+                     _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(a), 1)))));
 }
 /* exp2 and float32 accumulation of rows q0..q1 of a stored 2 x 2 block of tiles (32 queries x 32
    centres: cbuf[0..255] queries 0-15 x centres 0-15, +256 centres 16-31, +512/+768 queries 16-31)
-   into acc (32 rows x [16 lanes of weight 0, 16 lanes of weight 1]). */
+   into acc (32 rows x [16 lanes of weight 0, 16 lanes of weight 1]); with flush, the rows' float32
+   sums then go to acc64 (same layout, float64) and restart from 0. */
 static inline __attribute__((always_inline)) void amx_expacc(const float* cbuf, int q0, int q1, float* acc,
-        const __m512 wa0, const __m512 wa1, const __m512 wb0, const __m512 wb1) {
+        const __m512 wa0, const __m512 wa1, const __m512 wb0, const __m512 wb1, const int flush, double* acc64) {
     for (int q = q0; q < q1; ++q) {
         const float* row = cbuf + (q < 16 ? q * 16 : 512 + (q - 16) * 16);
         const __m512 e0 = amx_exp2_16(_mm512_load_ps(row));
@@ -499,20 +505,13 @@ static inline __attribute__((always_inline)) void amx_expacc(const float* cbuf, 
         __m512 s0 = _mm512_load_ps(ac), s1 = _mm512_load_ps(ac + 16);
         s0 = _mm512_fmadd_ps(e0, wa0, s0); s0 = _mm512_fmadd_ps(e1, wa1, s0);
         s1 = _mm512_fmadd_ps(e0, wb0, s1); s1 = _mm512_fmadd_ps(e1, wb1, s1);
+        if (flush) {
+            amx_add64(acc64 + q * 32, s0);
+            amx_add64(acc64 + q * 32 + 16, s1);
+            s0 = s1 = _mm512_setzero_ps();
+        }
         _mm512_store_ps(ac, s0); _mm512_store_ps(ac + 16, s1);
     }
-}
-/* acc64 (32 rows x 32 lanes, float64) += a32 (float32); a32 = 0. */
-static inline void amx_flush(float* a32, double* ac) {
-    for (int q = 0; q < 32; ++q)
-        for (int j = 0; j < 32; j += 16) {
-            const __m512 s = _mm512_load_ps(a32 + 32 * q + j);
-            double* d = ac + 32 * q + j;
-            _mm512_storeu_pd(d, _mm512_add_pd(_mm512_loadu_pd(d), _mm512_cvtps_pd(_mm512_castps512_ps256(s))));
-            _mm512_storeu_pd(d + 8, _mm512_add_pd(_mm512_loadu_pd(d + 8),
-                _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(s), 1)))));
-        }
-    memset(a32, 0, 32 * 32 * sizeof(float));
 }
 /* out[rows[i], 0..1] (row stride ldo) = sum_n 2^(U[rows[i]] . V_n) W[0..1, n] over the first
    gtiles[i / 32] tiles of 16 centres, i < B.  U3 bf16 rows [Uh Um Ul] of width K3 = 3K, K % 32 == 0
@@ -529,7 +528,7 @@ static inline void amx_flush(float* a32, double* ac) {
    out of memory. */
 int handopt_amx(const uint16_t* U3, const int64_t* rows, int64_t B, int64_t K3, const uint16_t* VB,
                 const int64_t* gtiles, const float* W, int64_t ldw, double* out, int64_t ldo) {
-    enum { TB = 8, FLUSH = 16 };
+    enum { TB = 32, FLUSH = 16 };
     if (B <= 0 || K3 % 96 || K3 <= 0) return 1;
     const int64_t ng = (B + 31) / 32;
     int64_t maxt = 0;
@@ -586,11 +585,10 @@ int handopt_amx(const uint16_t* U3, const int64_t* rows, int64_t B, int64_t K3, 
                             _tile_dpbf16ps(3, 5, 7);
                             if (pending)
                                 amx_expacc(cbuf, (int)(step * 32 / nsteps), (int)((step + 1) * 32 / nsteps), pend_a32,
-                                           wa0, wa1, wb0, wb1);
+                                           wa0, wa1, wb0, wb1, pend_flush, pend_acc);
                         }
                     }
                 }
-                if (pending && pend_flush) amx_flush(pend_a32, pend_acc);
                 _tile_stored(0, cbuf, 64); _tile_stored(1, cbuf + 256, 64);
                 _tile_stored(2, cbuf + 512, 64); _tile_stored(3, cbuf + 768, 64);
                 pending = 1;
@@ -602,10 +600,7 @@ int handopt_amx(const uint16_t* U3, const int64_t* rows, int64_t B, int64_t K3, 
             }
         }
     }
-    if (pending) {
-        amx_expacc(cbuf, 0, 32, pend_a32, wa0, wa1, wb0, wb1);
-        amx_flush(pend_a32, pend_acc);
-    }
+    if (pending) amx_expacc(cbuf, 0, 32, pend_a32, wa0, wa1, wb0, wb1, 1, pend_acc);
     _tile_release();
     for (int64_t i = 0; i < B; ++i)
         for (int k = 0; k < 2; ++k)
