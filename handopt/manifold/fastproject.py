@@ -6,13 +6,16 @@ Skipping (rigorous)
     The training poses are grouped into k-means clusters (centre ``c_k``, radius ``r_k``, mass
     ``m_k = max_j sum_{n in k} |a_nj|``).  For a query at distance ``D_k`` from ``c_k`` the
     triangle inequality gives ``|y - y_n| >= max(0, D_k - r_k)`` for every member, so the whole
-    cluster contributes at most ``m_k exp(-gamma/2 max(0, D_k - r_k)^2)`` per latent coordinate.
-    ``tol`` is shared between the clusters (``tol_k``, proportional to ``sqrt(m_k)``); cluster k
-    is skipped when its bound is below ``tol_k``, i.e. when ``D_k >= r_k + L_k``, so whatever
-    is skipped adds up to at most ``tol``.  Queries whose bounds summed over all clusters (or
-    over coarse groups of clusters) stay below ``tol`` skip everything and project to 0: the
-    poses of random hands, far from every human pose, cost little more than the bound.
-    Distances for these decisions come from float32 GEMMs, made conservative by a rounding bound.
+    cluster contributes at most ``b_k = m_k exp(-gamma/2 max(0, D_k - r_k)^2)`` per latent
+    coordinate.  The clusters are evaluated as a prefix of a fixed order (by distance from the
+    query's reference point, below), so per query the plan leaves out the longest tail of that
+    order whose bounds sum to at most ``tol``: whatever is skipped adds up to at most ``tol``,
+    and the split of ``tol`` between the clusters adapts to each query.  Queries whose bounds
+    summed over coarse groups of clusters (or over all clusters) stay below ``tol`` skip
+    everything and project to 0: the poses of random hands, far from every human pose, cost
+    little more than the bound.  Distances for these decisions come from float32 arithmetic,
+    made conservative by a rounding bound, and the float32 exponentials are raised by 5e-5
+    relative (more than their rounding).
 
 Evaluation (float32 distances, float64 accumulation)
     The needed (query, cluster) pairs are evaluated exactly.  Queries are grouped by a reference
@@ -39,17 +42,24 @@ AMX path (Intel CPUs with AMX-BF16 on Linux; ``HANDOPT_AMX=0`` disables it)
     The dot products go to the tile unit.  It multiplies bfloat16 (8 significant bits) with
     float32 accumulation, so each float32 operand is split into three bfloat16 parts
     ``x = h + m + l`` and the six products down to 2^-16 (hh, hm, mh, hl, lh, mm) are summed:
-    the exponents come out as accurate as a float32 GEMM's (measured closer to float64).  Per
-    step the kernel multiplies 32 queries by 32 centres in four accumulator tiles while the
-    vector units exponentiate and accumulate (float64) the previous step.  Each group of 32
-    queries runs to its own prefix of centres.  The plan's per-row pass (nearest cluster, needed
-    clusters, prefix end, the few-cluster bound) and the split of the query rows are compiled
-    too and run in the worker threads, so little is left to Python per chunk.
+    the exponents come out as accurate as a float32 GEMM's (measured closer to float64).  The
+    whole exponent is one product, in base 2: ``[gamma u, 1, -gamma/2 log2(e) |u|^2] .
+    [log2(e) v_n, -gamma/2 log2(e) |v_n|^2, 1] = -gamma/2 log2(e) |y - y_n|^2 <= 0``, so no
+    per-query factor is left and nothing can overflow.  Per step the kernel multiplies 32
+    queries by 32 centres in four accumulator tiles while the vector units take ``2^t`` of the
+    previous step (``t - floor(t)`` in one instruction, a degree-6 polynomial, the power of two
+    by ``scalef``) and accumulate it with float32 weights into float32 sums of at most 16 terms
+    per lane, which go to float64 every 16 centre tiles (the float64 sums carry the
+    cancellation; a float32 sum of 16 terms loses less than the float32 exponent already does).
+    Each group of 32 queries runs to its own prefix of centres.  The plan (coarse and fine
+    bounds, nearest cluster, prefix end) and the kernel's query rows are built in one compiled
+    pass, split over the worker threads, so little is left to Python per chunk.
 
 Limits: the back-constraint kernel is wide compared with the spread of the human poses
-(``gamma_bc`` = 2: a human-like pose still needs ~60-90 % of the centres at ``tol`` = 5e-5),
-so for human-like poses skipping saves little and the speed is that of the kernel; the large
-gains from skipping are for poses far from the human data.  Measured by ``handopt bench``.
+(``gamma_bc`` = 1.8: a human-like pose still needs ~60-90 % of the centres at ``tol`` = 5e-5;
+even an oracle that knew every term would keep ~55-70 %), so for human-like poses skipping
+saves little and the speed is that of the kernel; the large gains from skipping are for poses
+far from the human data.  Measured by ``handopt bench``.
 
 Cell certification
     The AI only needs each point's grid cell.  :meth:`FastProjector.cells` returns the cell of
