@@ -171,7 +171,7 @@ def test_fused_kernel_matches_torch():
     for B in (1, 4, 9):
         U = ((torch.rand(B, 64, generator=g) - 0.5) * 0.6).float()
         V = ((torch.rand(70, 64, generator=g) - 0.5) * 3).float()
-        W = torch.randn(3, 70, generator=g, dtype=torch.float64)
+        W = torch.randn(2, 70, generator=g, dtype=torch.float64)
         VT = fpm._tiles(V)
         Wp = torch.nn.functional.pad(W, (0, VT.shape[0] * 16 - 70))
         for ntiles in (1, 3, VT.shape[0]):
@@ -190,7 +190,7 @@ def test_native_kernel_matches_torch():
         pytest.skip("no C compiler")
     g = torch.Generator().manual_seed(3)
     E = (torch.rand(37, 301, generator=g) * 40 - 35).float()
-    W = torch.randn(3, 400, generator=g, dtype=torch.float64)
+    W = torch.randn(2, 400, generator=g, dtype=torch.float64)
     a = fpm._expacc(E, W, True, 301)
     b = torch.exp(E.double()) @ W[:, :301].T
     assert torch.allclose(a, b, rtol=1e-6, atol=1e-12)

@@ -146,33 +146,30 @@ static inline float sexp(float x) {
 """
 
 _C_SOURCE = _C_EXP + r"""
-/* out[i, 0..2] = sum_n exp(E[i, n]) * W[0..2, n]   (float32 exp, float64 products and sums) */
+/* out[i, 0..1] = sum_n exp(E[i, n]) * W[0..1, n]   (float32 exp, float64 products and sums) */
 void handopt_expacc(const float* E, int64_t ld, int64_t B, int64_t N, const double* W, int64_t ldw, double* out) {
-    const double* w0 = W; const double* w1 = W + ldw; const double* w2 = W + 2 * ldw;
+    const double* w0 = W; const double* w1 = W + ldw;
     for (int64_t i = 0; i < B; ++i) {
         const float* e = E + i * ld;
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+        double s0 = 0.0, s1 = 0.0;
         int64_t n = 0;
 #if defined(__AVX512F__)
-        __m512d a0 = _mm512_setzero_pd(), b0 = _mm512_setzero_pd(), a1 = _mm512_setzero_pd();
-        __m512d b1 = _mm512_setzero_pd(), a2 = _mm512_setzero_pd(), b2 = _mm512_setzero_pd();
+        __m512d a0 = _mm512_setzero_pd(), b0 = _mm512_setzero_pd(), a1 = _mm512_setzero_pd(), b1 = _mm512_setzero_pd();
         for (; n + 16 <= N; n += 16) {
             __m512 v = vexp16(_mm512_loadu_ps(e + n));
             __m512d lo = _mm512_cvtps_pd(_mm512_castps512_ps256(v));
             __m512d hi = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(v), 1)));
             a0 = _mm512_fmadd_pd(lo, _mm512_loadu_pd(w0 + n), a0); b0 = _mm512_fmadd_pd(hi, _mm512_loadu_pd(w0 + n + 8), b0);
             a1 = _mm512_fmadd_pd(lo, _mm512_loadu_pd(w1 + n), a1); b1 = _mm512_fmadd_pd(hi, _mm512_loadu_pd(w1 + n + 8), b1);
-            a2 = _mm512_fmadd_pd(lo, _mm512_loadu_pd(w2 + n), a2); b2 = _mm512_fmadd_pd(hi, _mm512_loadu_pd(w2 + n + 8), b2);
         }
         s0 = _mm512_reduce_add_pd(_mm512_add_pd(a0, b0));
         s1 = _mm512_reduce_add_pd(_mm512_add_pd(a1, b1));
-        s2 = _mm512_reduce_add_pd(_mm512_add_pd(a2, b2));
 #endif
         for (; n < N; ++n) {
             double v = (double)sexp(e[n]);
-            s0 += v * w0[n]; s1 += v * w1[n]; s2 += v * w2[n];
+            s0 += v * w0[n]; s1 += v * w1[n];
         }
-        out[3 * i] = s0; out[3 * i + 1] = s1; out[3 * i + 2] = s2;
+        out[2 * i] = s0; out[2 * i + 1] = s1;
     }
 }
 /* Fingertip pose vectors by forward kinematics along each digit's palm -> tip path (the compiled
@@ -226,12 +223,12 @@ void handopt_fk(const int64_t* ops, const int64_t* dstart, int64_t ndig, const d
         }
     }
 }
-/* Fused: out[i, 0..2] = sum_n exp(U[i] . V_n) * W[0..2, n] over ntiles tiles of 16 centres, without
+/* Fused: out[i, 0..1] = sum_n exp(U[i] . V_n) * W[0..1, n] over ntiles tiles of 16 centres, without
    materialising the (B, n) exponents.  U (B, K) float32 rows; VT (ntiles, K, 16): tile t holds
-   V[16t + j][d] at [t][d][j]; W (3, ldw) float64 with ldw >= 16 ntiles (zero-padded). */
+   V[16t + j][d] at [t][d][j]; W (2, ldw) float64 with ldw >= 16 ntiles (zero-padded). */
 static void fused_rows1(const float* u, int64_t K, const float* VT, int64_t ntiles, const double* W,
                         int64_t ldw, double* o) {
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+    double s0 = 0.0, s1 = 0.0;
     float e[16];
     for (int64_t t = 0; t < ntiles; ++t) {
         const float* vt = VT + t * K * 16;
@@ -243,10 +240,10 @@ static void fused_rows1(const float* u, int64_t K, const float* VT, int64_t ntil
         for (int j = 0; j < 16; ++j) {
             const double v = (double)sexp(e[j]);
             const int64_t n = t * 16 + j;
-            s0 += v * W[n]; s1 += v * W[ldw + n]; s2 += v * W[2 * ldw + n];
+            s0 += v * W[n]; s1 += v * W[ldw + n];
         }
     }
-    o[0] = s0; o[1] = s1; o[2] = s2;
+    o[0] = s0; o[1] = s1;
 }
 void handopt_fused(const float* U, int64_t B, int64_t K, const float* VT, int64_t ntiles, const double* W,
                    int64_t ldw, double* out) {
@@ -254,21 +251,21 @@ void handopt_fused(const float* U, int64_t B, int64_t K, const float* VT, int64_
 #if defined(__AVX512F__)
     /* Loop order: blocks of TB tiles outside, groups of 4 queries inside, so a block of centres
        (TB * 4 KiB) is read from cache once per query group instead of streaming every tile of the
-       prefix per group; the 12 float64 accumulators of each group live in acc between blocks. */
+       prefix per group; the 8 float64 accumulators of each group live in acc between blocks. */
     const int64_t TB = 16;
-    const double* w0 = W; const double* w1 = W + ldw; const double* w2 = W + 2 * ldw;
+    const double* w0 = W; const double* w1 = W + ldw;
     const int64_t B4 = B - B % 4;
-    double* acc = (double*)calloc((size_t)(B4 > 0 ? B4 : 1) * 24, sizeof(double));
+    double* acc = (double*)calloc((size_t)(B4 > 0 ? B4 : 1) * 16, sizeof(double));
     if (acc != NULL) {
         for (int64_t tb = 0; tb < ntiles; tb += TB) {
             const int64_t te = tb + TB < ntiles ? tb + TB : ntiles;
             for (i = 0; i < B4; i += 4) {
                 const float* u0 = U + i * K; const float* u1 = u0 + K; const float* u2 = u1 + K; const float* u3 = u2 + K;
-                double* ac = acc + i * 24;
-                __m512d s00 = _mm512_loadu_pd(ac), s01 = _mm512_loadu_pd(ac + 8), s02 = _mm512_loadu_pd(ac + 16);
-                __m512d s10 = _mm512_loadu_pd(ac + 24), s11 = _mm512_loadu_pd(ac + 32), s12 = _mm512_loadu_pd(ac + 40);
-                __m512d s20 = _mm512_loadu_pd(ac + 48), s21 = _mm512_loadu_pd(ac + 56), s22 = _mm512_loadu_pd(ac + 64);
-                __m512d s30 = _mm512_loadu_pd(ac + 72), s31 = _mm512_loadu_pd(ac + 80), s32 = _mm512_loadu_pd(ac + 88);
+                double* ac = acc + i * 16;
+                __m512d s00 = _mm512_loadu_pd(ac), s01 = _mm512_loadu_pd(ac + 8);
+                __m512d s10 = _mm512_loadu_pd(ac + 16), s11 = _mm512_loadu_pd(ac + 24);
+                __m512d s20 = _mm512_loadu_pd(ac + 32), s21 = _mm512_loadu_pd(ac + 40);
+                __m512d s30 = _mm512_loadu_pd(ac + 48), s31 = _mm512_loadu_pd(ac + 56);
                 for (int64_t t = tb; t < te; ++t) {
                     const float* vt = VT + t * K * 16;
                     __m512 a0 = _mm512_setzero_ps(), a1 = _mm512_setzero_ps(), a2 = _mm512_setzero_ps(), a3 = _mm512_setzero_ps();
@@ -282,33 +279,31 @@ void handopt_fused(const float* U, int64_t B, int64_t K, const float* VT, int64_
                     const int64_t n = t * 16;
                     const __m512d w0l = _mm512_loadu_pd(w0 + n), w0h = _mm512_loadu_pd(w0 + n + 8);
                     const __m512d w1l = _mm512_loadu_pd(w1 + n), w1h = _mm512_loadu_pd(w1 + n + 8);
-                    const __m512d w2l = _mm512_loadu_pd(w2 + n), w2h = _mm512_loadu_pd(w2 + n + 8);
-#define HANDOPT_ACC(a, x0, x1, x2) { \
+#define HANDOPT_ACC(a, x0, x1) { \
                     const __m512 ev = vexp16(a); \
                     const __m512d lo = _mm512_cvtps_pd(_mm512_castps512_ps256(ev)); \
                     const __m512d hi = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(ev), 1))); \
                     x0 = _mm512_fmadd_pd(hi, w0h, _mm512_fmadd_pd(lo, w0l, x0)); \
-                    x1 = _mm512_fmadd_pd(hi, w1h, _mm512_fmadd_pd(lo, w1l, x1)); \
-                    x2 = _mm512_fmadd_pd(hi, w2h, _mm512_fmadd_pd(lo, w2l, x2)); }
-                    HANDOPT_ACC(a0, s00, s01, s02)
-                    HANDOPT_ACC(a1, s10, s11, s12)
-                    HANDOPT_ACC(a2, s20, s21, s22)
-                    HANDOPT_ACC(a3, s30, s31, s32)
+                    x1 = _mm512_fmadd_pd(hi, w1h, _mm512_fmadd_pd(lo, w1l, x1)); }
+                    HANDOPT_ACC(a0, s00, s01)
+                    HANDOPT_ACC(a1, s10, s11)
+                    HANDOPT_ACC(a2, s20, s21)
+                    HANDOPT_ACC(a3, s30, s31)
 #undef HANDOPT_ACC
                 }
-                _mm512_storeu_pd(ac, s00); _mm512_storeu_pd(ac + 8, s01); _mm512_storeu_pd(ac + 16, s02);
-                _mm512_storeu_pd(ac + 24, s10); _mm512_storeu_pd(ac + 32, s11); _mm512_storeu_pd(ac + 40, s12);
-                _mm512_storeu_pd(ac + 48, s20); _mm512_storeu_pd(ac + 56, s21); _mm512_storeu_pd(ac + 64, s22);
-                _mm512_storeu_pd(ac + 72, s30); _mm512_storeu_pd(ac + 80, s31); _mm512_storeu_pd(ac + 88, s32);
+                _mm512_storeu_pd(ac, s00); _mm512_storeu_pd(ac + 8, s01);
+                _mm512_storeu_pd(ac + 16, s10); _mm512_storeu_pd(ac + 24, s11);
+                _mm512_storeu_pd(ac + 32, s20); _mm512_storeu_pd(ac + 40, s21);
+                _mm512_storeu_pd(ac + 48, s30); _mm512_storeu_pd(ac + 56, s31);
             }
         }
         for (i = 0; i < B4; ++i)
-            for (int k = 0; k < 3; ++k) out[3 * i + k] = _mm512_reduce_add_pd(_mm512_loadu_pd(acc + i * 24 + 8 * k));
+            for (int k = 0; k < 2; ++k) out[2 * i + k] = _mm512_reduce_add_pd(_mm512_loadu_pd(acc + i * 16 + 8 * k));
         free(acc);
         i = B4;
     }
 #endif
-    for (; i < B; ++i) fused_rows1(U + i * K, K, VT, ntiles, W, ldw, out + 3 * i);
+    for (; i < B; ++i) fused_rows1(U + i * K, K, VT, ntiles, W, ldw, out + 2 * i);
 }
 """
 
@@ -753,8 +748,8 @@ def _load_amx():
 def _self_test(fn) -> bool:
     g = torch.Generator().manual_seed(0)
     E = (torch.rand(5, 37, generator=g) * 60 - 50).float()
-    W = torch.randn(3, 37, generator=g, dtype=torch.float64)
-    out = torch.empty(5, 3, dtype=torch.float64)
+    W = torch.randn(2, 37, generator=g, dtype=torch.float64)
+    out = torch.empty(5, 2, dtype=torch.float64)
     fn(E.data_ptr(), 37, 5, 37, W.data_ptr(), 37, out.data_ptr())
     ref = torch.exp(E.double()) @ W.T
     return bool(torch.allclose(out, ref, rtol=1e-6, atol=1e-30))
@@ -769,9 +764,9 @@ def _tiles(V: torch.Tensor) -> torch.Tensor:
 
 
 def _fused(U: torch.Tensor, VT: torch.Tensor, ntiles: int, W: torch.Tensor) -> torch.Tensor:
-    """(B, 3) float64 = exp(U @ V[:16 ntiles].T) @ W[:, :16 ntiles].T with the fused kernel."""
+    """(B, 2) float64 = exp(U @ V[:16 ntiles].T) @ W[:2, :16 ntiles].T with the fused kernel."""
     B, K = U.shape
-    out = torch.empty(B, 3, dtype=torch.float64)
+    out = torch.empty(B, 2, dtype=torch.float64)
     _FUSED(U.data_ptr(), B, K, VT.data_ptr(), ntiles, W.data_ptr(), W.shape[1], out.data_ptr())
     return out
 
@@ -780,9 +775,9 @@ def _self_test_fused(fn) -> bool:
     g = torch.Generator().manual_seed(1)
     U = (torch.rand(7, 64, generator=g) - 0.5).float()
     V = (torch.rand(37, 64, generator=g) - 0.5).float() * 4
-    W = torch.nn.functional.pad(torch.randn(3, 37, generator=g, dtype=torch.float64), (0, 11))
+    W = torch.nn.functional.pad(torch.randn(2, 37, generator=g, dtype=torch.float64), (0, 11))
     VT = _tiles(V)
-    out = torch.empty(7, 3, dtype=torch.float64)
+    out = torch.empty(7, 2, dtype=torch.float64)
     fn(U.data_ptr(), 7, 64, VT.data_ptr(), 3, W.data_ptr(), 48, out.data_ptr())
     ref = torch.exp((U.double() @ V.double().T)) @ W[:, :37].T
     return bool(torch.allclose(out, ref, rtol=1e-5, atol=1e-9))
@@ -907,10 +902,10 @@ def _pool() -> ThreadPoolExecutor:
 
 def _expacc(E: torch.Tensor, W: torch.Tensor, native: bool, n: int | None = None,
             threads: int | None = None) -> torch.Tensor:
-    """(B, 3) float64 = exp(E) @ W[:, :n].T for E (B, n) float32 (contiguous), W (3, >= n) float64."""
+    """(B, 2) float64 = exp(E) @ W[:, :n].T for E (B, n) float32 (contiguous), W (2, >= n) float64."""
     B = E.shape[0]
     n = E.shape[1] if n is None else n
-    out = torch.empty(B, 3, dtype=torch.float64)
+    out = torch.empty(B, 2, dtype=torch.float64)
     fn = _load_native() if native else None
     if fn is None:
         return torch.mm(torch.exp(E).double(), W[:, :n].T)
@@ -921,7 +916,7 @@ def _expacc(E: torch.Tensor, W: torch.Tensor, native: bool, n: int | None = None
         return out
     step = -(-B // threads)
     parts = [(s, min(step, B - s)) for s in range(0, B, step)]
-    futs = [_pool().submit(fn, E.data_ptr() + 4 * s * n, n, b, n, W.data_ptr(), ldw, out.data_ptr() + 8 * 3 * s)
+    futs = [_pool().submit(fn, E.data_ptr() + 4 * s * n, n, b, n, W.data_ptr(), ldw, out.data_ptr() + 8 * 2 * s)
             for s, b in parts]
     for f in futs:
         f.result()
@@ -1034,7 +1029,7 @@ class FastProjector:
         self.r = torch.zeros(k, dtype=torch.float64).scatter_reduce_(0, lab, self.radius, "amax")
         absA = self.A.abs()
         self.mass = torch.zeros(k, 2, dtype=torch.float64).index_add_(0, lab, absA).max(1).values  # (k,)
-        self.W = torch.stack([self.A[:, 0], self.A[:, 1], absA.max(1).values]).contiguous()  # (3, N)
+        self.W = self.A.T.contiguous()                 # (2, N) weights by rows
         self.n_clusters = k
         self.N, self.D = N, D
         # reference points for the float32 shift: a coarse k-means of the cluster centres
@@ -1157,8 +1152,8 @@ class FastProjector:
     def _ref_tables(self, ref: int):
         """Tables for reference point ``ref`` (cached): a dict with ``cols`` (the training poses in
         the reference's cluster order), for the GEMM and fused kernels ``V`` (N, D+1+pad) float32
-        rows ``[v_n, -gamma/2 |v_n|^2, 0...]`` with ``v_n = y_n - R_ref``, ``W`` (3, N) float64
-        weights ``[a_n1, a_n2, max_j |a_nj|]``, ``VT`` V in the fused kernel's tiles and ``Wp`` W
+        rows ``[v_n, -gamma/2 |v_n|^2, 0...]`` with ``v_n = y_n - R_ref``, ``W`` (2, N) float64
+        weights ``[a_n1, a_n2]``, ``VT`` V in the fused kernel's tiles and ``Wp`` W
         zero-padded to whole tiles; with the AMX kernel also ``VB``, the AMX tiles of
         ``[log2(e) v_n, -gamma/2 log2(e) |v_n|^2, 1, 0...]``, and ``W32`` (2, 16 tiles) float32.
         """
@@ -1179,7 +1174,7 @@ class FastProjector:
             Va = torch.cat([t["v"] * log2e, t["vv"] * log2e, torch.ones(t["v"].shape[0], 1, dtype=torch.float64)], 1)
             Va = torch.nn.functional.pad(Va, (0, self._amx_width - Va.shape[1])).float()
             t["VB"] = _amx_tiles(Va)
-            t["W32"] = torch.nn.functional.pad(t["W"][:2].float(), (0, t["VB"].shape[0] * 16 - t["W"].shape[1])).contiguous()
+            t["W32"] = torch.nn.functional.pad(t["W"].float(), (0, t["VB"].shape[0] * 16 - t["W"].shape[1])).contiguous()
         return t
 
     # -- projection -----------------------------------------------------------------------
@@ -1192,7 +1187,7 @@ class FastProjector:
         if Y.ndim != 2 or Y.shape[1] != self.D:
             raise ValueError(f"Y: expected shape (M, {self.D}), got {tuple(Y.shape)}")
         M = Y.shape[0]
-        X = torch.zeros(M, 3, dtype=torch.float64)
+        X = torch.zeros(M, 2, dtype=torch.float64)
         pairs = 0
         n_near = 0
         for s in range(0, M, self.chunk):
@@ -1203,8 +1198,8 @@ class FastProjector:
         self.stats = {"n": M, "n_near": n_near, "pairs_per_pose": pairs / max(M, 1),
                       "pairs_per_near_pose": pairs / max(n_near, 1)}
         if return_bound:
-            return X[:, :2].contiguous(), torch.full((M,), self.tol, dtype=torch.float64)
-        return X[:, :2].contiguous()
+            return X, torch.full((M,), self.tol, dtype=torch.float64)
+        return X
 
     def _project_chunk(self, Yc: torch.Tensor, out: torch.Tensor):
         if self.native and _load_amx() is not None:
