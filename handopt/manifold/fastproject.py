@@ -370,7 +370,8 @@ static inline __m512 plan_bounds16(const __m512 dv, const __m512 yv, const __m51
     const __m512 e = vexp16(_mm512_mul_ps(_mm512_mul_ps(lb, lb), ng));
     return _mm512_mul_ps(_mm512_mul_ps(e, mass), _mm512_set1_ps(1.0f + 5e-5f));
 }
-/* The plan of n query rows Y (float64, centred, row stride D), and the AMX kernel's rows for them.
+/* The plan of n query rows Y (float64, row stride D, centred by subtracting mean (D,)), and the AMX
+   kernel's rows for them.
    Tables (float32): RT (D, nr) the reference points by columns with r2 = |R|^2, rrad, rmass (the
    reference groups' radii and masses), nr % 16 == 0, padded columns with r2 = 1e30 and mass 0; CT
    (D, kp) the cluster centres likewise with c2, rad, mass, kp % 128 == 0; k real clusters, cref
@@ -380,8 +381,8 @@ static inline __m512 plan_bounds16(const __m512 dv, const __m512 yv, const __m51
    nearest cluster, and in ref's order the trailing clusters whose bounds sum (float64) to at most
    tol are left out: P = the end column of the last cluster kept (0: none).  Rows with P > 0 get
    U3 (3K bf16, K >= D + 2) = the bf16 x 3 split of [gamma u, 1, -gamma/2 log2(e) |u|^2, 0 ...],
-   u = y - R[ref] (float64 R (n_ref, D)).  Returns 0, 1 on bad sizes, or 2 when out of memory. */
-int handopt_plan_rows(const double* Y, int64_t n, int64_t D, const float* RT, int64_t nr, const float* r2,
+   u = y - R[ref] (float64 R (n_ref, D): the reference points plus mean).  Returns 0, 1 on bad sizes, or 2 when out of memory. */
+int handopt_plan_rows(const double* Y, const double* mean, int64_t n, int64_t D, const float* RT, int64_t nr, const float* r2,
                       const float* rrad, const float* rmass, const float* CT, int64_t kp, int64_t k, const float* c2,
                       const float* rad, const float* mass, const int64_t* cref, const int32_t* corder,
                       const int32_t* ends, const double* R, float gamma, double tol, int64_t K,
@@ -397,7 +398,7 @@ int handopt_plan_rows(const double* Y, int64_t n, int64_t D, const float* RT, in
         __m512d yq = _mm512_setzero_pd();
         for (int64_t d = 0; d < D; d += 8) {
             const __mmask8 m = D - d >= 8 ? (__mmask8)0xFF : (__mmask8)((1u << (D - d)) - 1u);
-            const __m256 f = _mm512_cvtpd_ps(_mm512_maskz_loadu_pd(m, y + d));
+            const __m256 f = _mm512_cvtpd_ps(_mm512_sub_pd(_mm512_maskz_loadu_pd(m, y + d), _mm512_maskz_loadu_pd(m, mean + d)));
             _mm256_mask_storeu_ps(y32 + d, m, f);
             const __m512d fd = _mm512_cvtps_pd(f);
             yq = _mm512_fmadd_pd(fd, fd, yq);
@@ -737,7 +738,7 @@ def _load_amx():
             return None
         global _PLAN_ROWS
         _PLAN_ROWS = lib.handopt_plan_rows
-        _PLAN_ROWS.argtypes = ([ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_int64]
+        _PLAN_ROWS.argtypes = ([ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.c_int64]
                                + [ctypes.c_void_p] * 4 + [ctypes.c_int64, ctypes.c_int64] + [ctypes.c_void_p] * 7
                                + [ctypes.c_float, ctypes.c_double, ctypes.c_int64] + [ctypes.c_void_p] * 3)
         _PLAN_ROWS.restype = ctypes.c_int
@@ -927,12 +928,14 @@ def _expacc(E: torch.Tensor, W: torch.Tensor, native: bool, n: int | None = None
 # the projector
 # ---------------------------------------------------------------------------------------------
 def _split_rows(fn, n: int, min_rows: int = 2048) -> None:
-    """fn(a, b) over [0, n) in one contiguous share per worker thread (fn releases the GIL)."""
+    """fn(a, b) over [0, n) in contiguous shares (up to 4 per worker thread) run by the worker
+    threads (fn releases the GIL)."""
     threads = max(1, torch.get_num_threads())
     if threads <= 1 or n < 2 * min_rows:
         fn(0, n)
         return
-    cuts = [n * i // threads for i in range(threads + 1)]
+    parts = max(threads, min(4 * threads, n // min_rows))  # more parts than threads: a slow core waits less
+    cuts = [n * i // parts for i in range(parts + 1)]
     for f in [_pool().submit(fn, a, b) for a, b in zip(cuts[:-1], cuts[1:]) if b > a]:
         f.result()
 
@@ -1071,6 +1074,8 @@ class FastProjector:
         self._plan_refs = cols(self.R32, self.R2_32, self.ref_radius32, self.ref_mass32, 16)
         self._plan_clusters = cols(self.C32, self.C2_32, self.r32, self.mass32, 128)
         self._corder32 = self._corder.to(torch.int32).contiguous()
+        self._zero_mean = torch.zeros(D, dtype=torch.float64)
+        self._R_plus_mean = (self.R + self.y_mean).contiguous()
         self._amx_width = -(-(D + 2) // 32) * 32       # [v, |v|^2 term, 1] for the AMX tables
         self.stats = {}
 
@@ -1117,24 +1122,26 @@ class FastProjector:
         keep = (P > 0).nonzero().squeeze(1)
         return cand[keep], ref[keep], P[keep]
 
-    def _plan_rows(self, Yc: torch.Tensor):
+    def _plan_rows(self, Y: torch.Tensor, centred: bool = True):
         """The plan of :meth:`_plan` in one compiled pass (``handopt_plan_rows``), split over the
         threads, with the AMX kernel's rows of the kept queries: (near, ref, P, U3), U3 (n, 3K)
-        bfloat16 for all n rows of Yc (filled where P > 0)."""
-        n = Yc.shape[0]
-        Yc = Yc.contiguous()
+        bfloat16 for all n rows of Y (filled where P > 0).  ``centred=False``: Y are raw poses
+        (the pass subtracts the training mean)."""
+        n = Y.shape[0]
+        Y = Y.contiguous()
         ref, P = torch.empty(n, dtype=torch.int64), torch.empty(n, dtype=torch.int64)
         Kw = self._amx_width
         U3 = torch.empty(n, 3 * Kw, dtype=torch.bfloat16)
         RT, r2, rrad, rmass = self._plan_refs
         CT, c2, rad, mass = self._plan_clusters
+        mean, R = (self._zero_mean, self.R) if centred else (self.y_mean, self._R_plus_mean)
         tol = self.tol * (1 - 1e-5)
 
         def part(a, b):
-            rc = _PLAN_ROWS(Yc.data_ptr() + 8 * a * self.D, b - a, self.D, RT.data_ptr(), RT.shape[1], r2.data_ptr(),
-                            rrad.data_ptr(), rmass.data_ptr(), CT.data_ptr(), CT.shape[1], self.n_clusters,
-                            c2.data_ptr(), rad.data_ptr(), mass.data_ptr(), self.cluster_ref.data_ptr(),
-                            self._corder32.data_ptr(), self._ends_at32.data_ptr(), self.R.data_ptr(), self.gamma, tol,
+            rc = _PLAN_ROWS(Y.data_ptr() + 8 * a * self.D, mean.data_ptr(), b - a, self.D, RT.data_ptr(), RT.shape[1],
+                            r2.data_ptr(), rrad.data_ptr(), rmass.data_ptr(), CT.data_ptr(), CT.shape[1],
+                            self.n_clusters, c2.data_ptr(), rad.data_ptr(), mass.data_ptr(), self.cluster_ref.data_ptr(),
+                            self._corder32.data_ptr(), self._ends_at32.data_ptr(), R.data_ptr(), self.gamma, tol,
                             Kw, ref.data_ptr() + 8 * a, P.data_ptr() + 8 * a, U3.data_ptr() + 2 * 3 * Kw * a)
             if rc != 0:
                 raise MemoryError("the compiled plan could not allocate its buffers") if rc == 2 else \
@@ -1190,9 +1197,14 @@ class FastProjector:
         X = torch.zeros(M, 2, dtype=torch.float64)
         pairs = 0
         n_near = 0
+        amx = self.native and _load_amx() is not None
+        Y = Y.contiguous()
         for s in range(0, M, self.chunk):
-            Yc = Y[s:s + self.chunk] - self.y_mean
-            p, nn = self._project_chunk(Yc, X[s:s + self.chunk])
+            if amx:  # the compiled plan centres the rows itself
+                near, ref, P, U3 = self._plan_rows(Y[s:s + self.chunk], centred=False)
+                p, nn = self._project_chunk_amx(X[s:s + self.chunk], near, ref, P, U3) if near.numel() else (0, 0)
+            else:
+                p, nn = self._project_chunk(Y[s:s + self.chunk] - self.y_mean, X[s:s + self.chunk])
             pairs += p
             n_near += nn
         self.stats = {"n": M, "n_near": n_near, "pairs_per_pose": pairs / max(M, 1),
@@ -1202,9 +1214,7 @@ class FastProjector:
         return X
 
     def _project_chunk(self, Yc: torch.Tensor, out: torch.Tensor):
-        if self.native and _load_amx() is not None:
-            near, ref, P, U3 = self._plan_rows(Yc)
-            return self._project_chunk_amx(out, near, ref, P, U3) if near.numel() else (0, 0)
+        """The GEMM / fused-kernel path for centred poses Yc."""
         near, ref, P = self._plan(Yc)
         if near.numel() == 0:
             return 0, 0
@@ -1233,27 +1243,32 @@ class FastProjector:
         return pairs, int(near.numel())
 
     def _project_chunk_amx(self, out, near, ref, Pi, U3):
-        """The AMX path: rows sorted by (reference, prefix), then one kernel call per (reference,
-        share of a worker thread), each group of 32 queries with its own prefix of centres; the
-        kernel writes into ``out`` (rows of the chunk) directly."""
+        """The AMX path: rows sorted by (reference, prefix), then kernel calls on runs of groups
+        of 32 queries of one reference (each group with its own prefix of centres) in the worker
+        threads; the kernel writes into ``out`` (rows of the chunk) directly."""
         o = torch.argsort(ref * (self.N + 1) + Pi, stable=True)  # by reference, then prefix
         rows = near[o].contiguous()
         ref_s, P_s = ref[o].numpy(), Pi[o].numpy()
         n = rows.numel()
         threads = max(1, torch.get_num_threads())
         seg = np.concatenate([[0], np.flatnonzero(ref_s[1:] != ref_s[:-1]) + 1, [n]])
-        tasks, pairs = [], 0
+        groups, pairs = [], 0
         for a, b in zip(seg[:-1].tolist(), seg[1:].tolist()):
-            t = self._ref_tables(int(ref_s[a]))
             ng = -(-(b - a) // 32)
             Pg = np.zeros(ng * 32, dtype=np.int64)
             Pg[:b - a] = P_s[a:b]
             gt = (Pg.reshape(ng, 32).max(1) + 31) // 32 * 2         # even tile counts per group
-            sizes = np.minimum(b - a - 32 * np.arange(ng), 32)
-            pairs += int((sizes * gt).sum()) * 16
-            # split the groups between the threads by work (tiles x rows)
-            cw = np.cumsum(gt * sizes)
-            cuts = [0] + np.searchsorted(cw, cw[-1] * np.arange(1, threads) / threads).tolist() + [ng]
+            work = np.cumsum(np.minimum(b - a - 32 * np.arange(ng), 32) * gt)
+            pairs += int(work[-1]) * 16
+            groups.append((a, b, gt, work))
+        total = sum(int(g[3][-1]) for g in groups)
+        # about 4 tasks per worker thread, cut by work (rows x tiles), so that the pool balances a
+        # slower core dynamically
+        tasks = []
+        for a, b, gt, work in groups:
+            t = self._ref_tables(int(ref_s[a]))
+            parts = max(1, round(4 * threads * int(work[-1]) / max(total, 1))) if threads > 1 else 1
+            cuts = [0] + np.searchsorted(work, work[-1] * np.arange(1, parts) / parts).tolist() + [len(gt)]
             for c0, c1 in zip(cuts[:-1], cuts[1:]):
                 if c1 > c0:
                     tasks.append((rows[a + 32 * c0:min(b, a + 32 * c1)], t["VB"], torch.from_numpy(gt[c0:c1].copy()), t["W32"]))
