@@ -12,7 +12,7 @@ import torch
 from handopt.manifold import BCGPLVM
 from handopt.manifold.artifact import (FORMAT_VERSION, META_KEY, ArtifactError, content_hash,
                                        load_artifact, save_artifact)
-from handopt.manifold.gplvm import _ExactNLL, _sparse_terms
+from handopt.manifold.gplvm import _chol_inverse, _ExactNLL, _sparse_terms
 
 
 @pytest.fixture(autouse=True, scope="module")
@@ -152,6 +152,19 @@ def test_exact_gradient_matches_autograd():
     assert float(ours.detach()) == pytest.approx(float(ref.detach()), rel=1e-12)
     for a, b in zip(torch.autograd.grad(ref, [x, *hyp]), torch.autograd.grad(ours, [x, *hyp])):
         assert torch.allclose(a, b, rtol=1e-9, atol=1e-10)
+
+
+def test_cholesky_inverse_is_the_inverse():
+    """The LAPACK potri route of the exact NLL's backward gives torch's inverse (symmetric, full)."""
+    g = torch.Generator().manual_seed(1)
+    for n in (1, 7, 300):
+        a = torch.randn(n, n, generator=g, dtype=torch.float64)
+        k = a @ a.T + n * torch.eye(n, dtype=torch.float64)
+        chol = torch.linalg.cholesky(k)
+        inv = _chol_inverse(chol)
+        assert inv.shape == (n, n) and inv.is_contiguous() and torch.equal(inv, inv.T)
+        assert torch.allclose(inv, torch.cholesky_inverse(chol), rtol=1e-12, atol=1e-15)
+        assert torch.allclose(inv @ k, torch.eye(n, dtype=torch.float64), atol=1e-12)
 
 
 def test_sparse_bound_below_exact_likelihood(exact_model):

@@ -177,6 +177,24 @@ def _chol_solve(L: torch.Tensor, B: torch.Tensor) -> torch.Tensor:
     return torch.linalg.solve_triangular(L.T, torch.linalg.solve_triangular(L, B, upper=False), upper=True)
 
 
+def _chol_inverse(L: torch.Tensor) -> torch.Tensor:
+    """``(L L^T)^-1`` (float64) for a lower Cholesky factor L: LAPACK's potri through scipy, which
+    runs it 3-4x faster than ``torch.cholesky_inverse`` on CPU (measured 5.9 vs 22 ms at n = 800);
+    torch's routine when scipy's is unavailable or refuses."""
+    if L.dtype == torch.float64 and L.device.type == "cpu" and not L.requires_grad:
+        try:
+            from scipy.linalg import lapack
+        except ImportError:
+            lapack = None
+        if lapack is not None:
+            # L's C-order memory is L^T in Fortran order: invert from the upper factor L^T
+            inv, info = lapack.dpotri(L.contiguous().numpy().T, lower=0)
+            if info == 0:
+                U = torch.from_numpy(inv)  # upper triangle of the inverse (Fortran order)
+                return torch.triu(U) + torch.triu(U, 1).T
+    return torch.cholesky_inverse(L)
+
+
 def _exact_kernel(X: torch.Tensor, s_rbf, g, s_bias, s_white) -> tuple[torch.Tensor, torch.Tensor]:
     """``(K, E)`` with ``E = exp(-g/2 D2)`` and ``K = s_rbf E + s_bias + s_white I`` (no grad)."""
     E = _sqdist_self(X).mul_(-0.5 * float(g)).exp_()
@@ -218,7 +236,7 @@ class _ExactNLL(torch.autograd.Function):
     @staticmethod
     def backward(ctx, grad_nll, _grad_jit):
         X, E, L, alpha, s_rbf, g = ctx.saved_tensors
-        G = torch.cholesky_inverse(L)
+        G = _chol_inverse(L)
         G.mul_(0.5 * ctx.D).addmm_(alpha, alpha.T, alpha=-0.5)
         d_white = G.diagonal().sum()
         d_bias = G.sum()
