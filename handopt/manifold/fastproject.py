@@ -984,8 +984,12 @@ def dense_project(Y, Y_train, y_mean, A, gamma: float, batch: int = 1024) -> tor
 class FastProjector:
     """``x = K_bc(Y, Y_train) A`` with skipped clusters bounded by ``tol`` (see module doc).
 
-    ``n_clusters`` k-means clusters of the training poses; ``block`` queries per GEMM;
-    ``native``: use the compiled kernel if it builds (None: yes unless HANDOPT_NATIVE=0).
+    ``n_clusters`` k-means clusters of the training poses; ``tol`` the bound on what is left
+    out per latent coordinate; ``n_refs`` reference points (a k-means of the cluster centres)
+    that the queries are shifted by and whose cluster orders the prefixes follow; ``block``
+    queries per GEMM (generic path); ``chunk`` queries planned at a time; ``native``: use the
+    compiled kernels if they build (None: yes unless HANDOPT_NATIVE=0; the AMX kernel also
+    unless HANDOPT_AMX=0).
     """
 
     # evaluate blocks in worker threads with single-threaded GEMMs instead of one multi-threaded
