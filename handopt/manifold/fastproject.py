@@ -98,8 +98,11 @@ _C_EXP = r"""
 #include <string.h>
 #if defined(__AVX512F__)
 #include <immintrin.h>
-/* exp(x) = p * 2^k: k = round(x / ln 2) (returned in *k) and p = exp(x - k ln 2) by polynomial. */
-static inline __m512 vexp16_poly(__m512 x, __m512* k_out) {
+/* exp clamped to [-87, 88]: k = round(x / ln 2), exp(x - k ln 2) by polynomial, the power of two
+   2^k built in the exponent bits. */
+static inline __m512 vexp16(__m512 x) {
+    x = _mm512_max_ps(x, _mm512_set1_ps(-87.0f));
+    x = _mm512_min_ps(x, _mm512_set1_ps(88.0f));
     const __m512 k = _mm512_roundscale_ps(_mm512_mul_ps(x, _mm512_set1_ps(1.44269504088896341f)),
                                           _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
     __m512 r = _mm512_fnmadd_ps(k, _mm512_set1_ps(0.693359375f), x);
@@ -110,16 +113,8 @@ static inline __m512 vexp16_poly(__m512 x, __m512* k_out) {
     p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(4.1665795894E-2f));
     p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(1.6666665459E-1f));
     p = _mm512_fmadd_ps(p, r, _mm512_set1_ps(5.0000001201E-1f));
-    *k_out = k;
-    return _mm512_fmadd_ps(p, _mm512_mul_ps(r, r), _mm512_add_ps(r, _mm512_set1_ps(1.0f)));
-}
-/* exp clamped to [-87, 88], the power of two built in the exponent bits. */
-static inline __m512 vexp16(__m512 x) {
-    x = _mm512_max_ps(x, _mm512_set1_ps(-87.0f));
-    x = _mm512_min_ps(x, _mm512_set1_ps(88.0f));
-    __m512 k;
-    const __m512 p = vexp16_poly(x, &k);
-    __m512i e = _mm512_slli_epi32(_mm512_add_epi32(_mm512_cvtps_epi32(k), _mm512_set1_epi32(127)), 23);
+    p = _mm512_fmadd_ps(p, _mm512_mul_ps(r, r), _mm512_add_ps(r, _mm512_set1_ps(1.0f)));
+    const __m512i e = _mm512_slli_epi32(_mm512_add_epi32(_mm512_cvtps_epi32(k), _mm512_set1_epi32(127)), 23);
     return _mm512_mul_ps(p, _mm512_castsi512_ps(e));
 }
 #endif
@@ -1058,7 +1053,7 @@ class FastProjector:
         self.ref_mass32 = (self.ref_mass * (1 + 1e-6)).float()
         self.r32 = (self.r * (1 + 1e-6)).float()
         self.mass32 = (self.mass * (1 + 1e-6)).float()
-        self._ref_cache: dict[int, tuple] = {}
+        self._ref_cache: dict[int, dict] = {}
         # per reference: the clusters ordered by their lower-bound distance from it, and the end
         # column of the cluster at each position of that order
         sizes = self.starts[1:] - self.starts[:-1]
@@ -1160,6 +1155,12 @@ class FastProjector:
         """Bound on the float32 rounding of ``|y|^2 + |c|^2 - 2 y.c`` (62-term GEMM, generous)."""
         return (yy + cc[None, :]).mul_(1e-5).add_(1e-6)
 
+    def _shifted(self, ref: int, cols: torch.Tensor):
+        """(v, vv) float64: the training poses ``cols`` shifted by reference point ``ref``,
+        ``v_n = y_n - R_ref``, and ``vv_n = -gamma/2 |v_n|^2`` (n, 1)."""
+        v = self.Y[cols] - self.R[ref]
+        return v, -0.5 * self.gamma * (v * v).sum(1, keepdim=True)
+
     def _ref_tables(self, ref: int):
         """Tables for reference point ``ref`` (cached): a dict with ``cols`` (the training poses in
         the reference's cluster order), for the GEMM and fused kernels ``V`` (N, D+1+pad) float32
@@ -1172,17 +1173,17 @@ class FastProjector:
         if t is None:
             cols = torch.cat([torch.arange(int(self.starts[k]), int(self.starts[k + 1]))
                               for k in self._corder[ref].tolist()])
-            v = self.Y[cols] - self.R[ref]
-            vv = -0.5 * self.gamma * (v * v).sum(1, keepdim=True)
+            v, vv = self._shifted(ref, cols)
             V = torch.nn.functional.pad(torch.cat([v, vv], 1).float(), (0, self._pad)).contiguous()
             W = self.W[:, cols].contiguous()
             VT = _tiles(V)
             Wp = torch.nn.functional.pad(W, (0, VT.shape[0] * 16 - W.shape[1])).contiguous()
-            t = {"cols": cols, "V": V, "W": W, "VT": VT, "Wp": Wp, "v": v, "vv": vv}
+            t = {"cols": cols, "V": V, "W": W, "VT": VT, "Wp": Wp}
             self._ref_cache[ref] = t
         if "VB" not in t and self.native and _load_amx() is not None:
             log2e = 1.0 / math.log(2.0)
-            Va = torch.cat([t["v"] * log2e, t["vv"] * log2e, torch.ones(t["v"].shape[0], 1, dtype=torch.float64)], 1)
+            v, vv = self._shifted(ref, t["cols"])
+            Va = torch.cat([v * log2e, vv * log2e, torch.ones(v.shape[0], 1, dtype=torch.float64)], 1)
             Va = torch.nn.functional.pad(Va, (0, self._amx_width - Va.shape[1])).float()
             t["VB"] = _amx_tiles(Va)
             t["W32"] = torch.nn.functional.pad(t["W"].float(), (0, t["VB"].shape[0] * 16 - t["W"].shape[1])).contiguous()
