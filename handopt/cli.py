@@ -569,10 +569,11 @@ def cmd_surrogate(args):
     cfg = load_config(args.config)
     fm = _manifold(args)
     df, rho = soft_hard_table(cfg.space(), fm, n_designs=args.designs, n_samples=args.samples,
-                              temperatures=tuple(args.temperatures), seed=args.seed)
+                              temperatures=tuple(args.temperatures), seed=args.seed, population=args.population)
     out = Path(args.output)
     out.parent.mkdir(parents=True, exist_ok=True)
-    plot_soft_hard(df, rho, out, title=f"{cfg.name}: {len(df)} random designs, {args.samples} samples each")
+    plot_soft_hard(df, rho, out, title=f"{cfg.name}: {len(df)} random designs"
+                   f"{' near the template' if args.population == 'template' else ''}, {args.samples} samples each")
     df.to_csv(out.with_suffix(".csv"), index=False)
     rho_f = df.attrs.get("rho_faithful", {})
     if args.json:
@@ -580,15 +581,17 @@ def cmd_surrogate(args):
                           "spearman_faithful": {f"{t:g}": r for t, r in rho_f.items()},
                           "spearman_faithful_nonzero": {f"{t:g}": r for t, r in
                                                         df.attrs.get("rho_faithful_nonzero", {}).items()},
-                          "spearman_faithful_ceiling": df.attrs.get("rho_faithful_ceiling"),
-                          "n_faithful_zero": df.attrs.get("n_faithful_zero"), "n_designs": len(df)}))
+                          "n_faithful_zero": df.attrs.get("n_faithful_zero"),
+                          "n_faithful_zero_soft": {f"{t:g}": n for t, n in df.attrs.get("n_faithful_zero_soft", {}).items()},
+                          "population": args.population, "n_designs": len(df)}))
         return
     for t, r in rho.items():
         print(f"temperature {t:g}: Spearman rho (soft vs hard AI) = {r:.4f}; "
               f"faithful AI: {rho_f.get(t, float('nan')):.4f} (over the "
               f"{len(df) - df.attrs.get('n_faithful_zero', 0)} designs with faithful AI > 0: "
-              f"{df.attrs.get('rho_faithful_nonzero', {}).get(t, float('nan')):.4f}; the ties at 0 cap rho at "
-              f"{df.attrs.get('rho_faithful_ceiling', float('nan')):.4f})")
+              f"{df.attrs.get('rho_faithful_nonzero', {}).get(t, float('nan')):.4f}; of the "
+              f"{df.attrs.get('n_faithful_zero', 0)} at 0, {df.attrs.get('n_faithful_zero_soft', {}).get(t, 0)} "
+              f"are exactly 0 in the soft one too)")
     print(f"wrote {out} and {out.with_suffix('.csv')}")
 
 
@@ -621,6 +624,8 @@ def _add_refine_parser(sub):
     su.add_argument("--samples", type=int, default=20000, help="random actuator samples per design")
     su.add_argument("--temperatures", type=float, nargs="+", default=[0.1, 0.25, 0.5])
     su.add_argument("--seed", type=int, default=0)
+    su.add_argument("--population", choices=["uniform", "template"], default="uniform",
+                    help="uniform over the space, or between the human-like template and a uniform design")
     su.add_argument("-o", "--output", default="results/soft_vs_hard.png", help="PNG (the CSV goes next to it)")
     su.add_argument("--manifold")
     su.add_argument("--json", action="store_true")

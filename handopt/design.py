@@ -538,6 +538,27 @@ class DesignSpace:
                 out[p.name] = p.choices[int(rng.integers(len(p.choices)))]
         return out
 
+    def random_values_near_template(self, rng: np.random.Generator) -> dict:
+        """A random design between the human-like template and a uniform random design: a blend
+        weight ``s ~ U(0, 1)`` per design, then each continuous parameter ``t + s (u - t)`` (template
+        value t, uniform value u) and each discrete one the uniform value with probability s, else
+        the template's; the drive count is uniform and the template is the one for that count.
+        Designs from near-human (s ~ 0) to arbitrary (s ~ 1), e.g. to check a surrogate over the
+        whole range of AI rather than over the mostly unhuman designs of a uniform draw."""
+        s = float(rng.uniform())
+        u = self.random_values(rng)
+        k = u.get("n_actuators")
+        t = self.template(k if k is not None else None)
+        out = {}
+        for p in self.sampled:
+            if p.name == "n_actuators":
+                out[p.name] = u[p.name]
+            elif p.kind == "float":
+                out[p.name] = float(t[p.name] + s * (u[p.name] - t[p.name]))
+            else:
+                out[p.name] = u[p.name] if rng.uniform() < s else t[p.name]
+        return out
+
     def _k_fixed(self) -> int:
         p = self.by_name["n_actuators"]
         return int(p.fixed if p.is_fixed else p.low)

@@ -258,18 +258,30 @@ def soft_ai(X: torch.Tensor, grid: Grid, confidence: np.ndarray | torch.Tensor, 
 # GP posterior mean f) is at most a threshold, by default the 95th percentile of the human test
 # set's errors (FrozenManifold.faithful_threshold).  The hard faithful AI is the paper's AI of
 # the counted poses only, so it is never above the paper's AI.  Its soft surrogate weights each
-# point by a logistic gate sigma((threshold - error) / scale): gradients then flow through the
-# latent position (soft occupancy) and through the reconstruction error (the gate).
+# point by a gate of its error: 1 below threshold (1 - band), 0 above threshold (1 + band), a
+# smoothstep (C1) between, 1/2 at the threshold.  Gradients then flow through the latent position
+# (soft occupancy) and, inside the band, through the reconstruction error.
+#
+# The gate has compact support on purpose: a pose the hard faithful AI does not count at all
+# (error beyond the band) weighs exactly 0, so a design without any faithful pose has soft
+# faithful AI exactly 0, as its hard faithful AI.  A logistic gate's tail instead lends every
+# such design a small positive value that ranks designs the hard AI ties (most random designs).
+# The band is the threshold's own uncertainty: the 95 % bootstrap interval of the 95th percentile,
+# resampling whole human test trials (FrozenManifold.faithful_threshold_interval), is
+# [0.949, 1.056] x threshold on the shipped manifold (2 000 resamples), half-width 0.053; the
+# default band 0.05 is that half-width, rounded.
 DEFAULT_FAITHFUL_PERCENTILE = 95.0
-DEFAULT_GATE_SCALE = 0.05   # gate width as a fraction of the threshold
+DEFAULT_GATE_BAND = 0.05    # half-width of the gate's transition, as a fraction of the threshold
 
 
-def faithful_gate(error: torch.Tensor, threshold: float, scale: float | None = None) -> torch.Tensor:
-    """Smooth weights (M,) in (0, 1) of reconstruction errors: ``sigmoid((threshold - e) / scale)``;
-    ``scale`` defaults to ``DEFAULT_GATE_SCALE * threshold``; 1/2 at the threshold."""
+def faithful_gate(error: torch.Tensor, threshold: float, band: float | None = None) -> torch.Tensor:
+    """Smooth weights (M,) in [0, 1] of reconstruction errors: 1 for ``error <= threshold (1 - band)``,
+    0 for ``error >= threshold (1 + band)``, the smoothstep ``t^2 (3 - 2 t)`` between (1/2 at the
+    threshold); ``band`` (a fraction of the threshold, 0 < band < 1) defaults to ``DEFAULT_GATE_BAND``."""
     if not (isinstance(threshold, (int, float)) and math.isfinite(threshold) and threshold > 0):
         raise ValueError(f"threshold: expected a positive reconstruction error, got {threshold!r}")
-    scale = DEFAULT_GATE_SCALE * threshold if scale is None else scale
-    if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale > 0):
-        raise ValueError(f"scale: expected a positive number (pose-space units), got {scale!r}")
-    return torch.sigmoid((threshold - error) / scale)
+    band = DEFAULT_GATE_BAND if band is None else band
+    if not (isinstance(band, (int, float)) and math.isfinite(band) and 0 < band < 1):
+        raise ValueError(f"band: expected a fraction of the threshold, 0 < band < 1, got {band!r}")
+    t = ((threshold * (1.0 + band) - error) / (2.0 * band * threshold)).clamp(0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)

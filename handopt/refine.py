@@ -138,9 +138,9 @@ class SoftObjective:
     """
 
     def __init__(self, space: DesignSpace, values: Mapping, wrt: Sequence[str], manifold, s: np.ndarray,
-                 temperature: float = 0.25, faithful: bool = False, gate_scale: float | None = None):
+                 temperature: float = 0.25, faithful: bool = False, gate_band: float | None = None):
         self.space, self.manifold, self.temperature = space, manifold, float(temperature)
-        self.faithful, self.gate_scale = bool(faithful), gate_scale   # soft faithful AI (handopt.metric)
+        self.faithful, self.gate_band = bool(faithful), gate_band   # soft faithful AI (handopt.metric)
         self.wrt = list(wrt)
         vals = space.complete(values)
         self.structure = space.structure(vals)
@@ -186,7 +186,7 @@ class SoftObjective:
         w = None
         if self.faithful:
             err = (self.manifold.posterior_mean(X) - Y).norm(dim=1)
-            w = faithful_gate(err, self.manifold.faithful_threshold, self.gate_scale)
+            w = faithful_gate(err, self.manifold.faithful_threshold, self.gate_band)
         return soft_ai(X, self.manifold.grid, self.manifold.confidence, self.temperature, weights=w), leaves
 
 
@@ -293,8 +293,10 @@ def refine_values(space: DesignSpace, values: Mapping, manifold, sampling, seed:
 # surrogate check: does the soft AI rank designs as the hard AI does?
 # ---------------------------------------------------------------------------------------------
 def soft_hard_table(space: DesignSpace, manifold, n_designs: int = 50, n_samples: int = 2000,
-                    temperatures: Sequence[float] = (0.1, 0.25, 0.5), seed: int = 0):
-    """Hard and soft AI (same latent points) of ``n_designs`` random valid designs of ``space``;
+                    temperatures: Sequence[float] = (0.1, 0.25, 0.5), seed: int = 0, population: str = "uniform"):
+    """Hard and soft AI (same latent points) of ``n_designs`` random valid designs of ``space``
+    (``population``: 'uniform' over the space, or 'template': between the human-like template and
+    a uniform design, :meth:`~handopt.design.DesignSpace.random_values_near_template`);
     returns (DataFrame, {temperature: Spearman rho}).  The faithful AI likewise: columns
     ``hard_faithful`` and ``soft_faithful_<t>``, their Spearman rho in ``df.attrs["rho_faithful"]``."""
     import pandas as pd
@@ -303,14 +305,17 @@ def soft_hard_table(space: DesignSpace, manifold, n_designs: int = 50, n_samples
     from .evaluate import poses_of
     from .sampling import sample_actuators
 
+    if population not in ("uniform", "template"):
+        raise RefineError(f"population: {population!r} not allowed; use 'uniform' or 'template'")
     rng = np.random.default_rng(seed)
     rows, tries = [], 0
     while len(rows) < n_designs:
         tries += 1
         if tries > 50 * n_designs:
             raise RefineError(f"design space: fewer than {n_designs} valid designs in {tries} random draws")
+        vals = space.random_values(rng) if population == "uniform" else space.random_values_near_template(rng)
         try:
-            spec = space.build(space.random_values(rng)).spec
+            spec = space.build(vals).spec
         except (DesignError, SpecError):
             continue
         u = sample_actuators(spec.actuation, spec.sampling, seed=seed + len(rows), n=n_samples)
@@ -331,10 +336,8 @@ def soft_hard_table(space: DesignSpace, manifold, n_designs: int = 50, n_samples
     # designs whose hard faithful AI is 0 are ties; rho over the others shows the ranking where it can differ
     nz = df["hard_faithful"] > 0
     df.attrs["n_faithful_zero"] = int((~nz).sum())
-    # the highest rho any surrogate could reach against these ties (ties broken in the right order)
-    from scipy.stats import rankdata
-
-    df.attrs["rho_faithful_ceiling"] = _spearman(df["hard_faithful"], rankdata(df["hard_faithful"], method="ordinal"))
+    # of those, how many the soft faithful AI also puts at exactly 0 (no pose inside the gate's band)
+    df.attrs["n_faithful_zero_soft"] = {t: int((df.loc[~nz, f"soft_faithful_{t:g}"] == 0).sum()) for t in temperatures}
     df.attrs["rho_faithful_nonzero"] = {t: _spearman(df.loc[nz, "hard_faithful"], df.loc[nz, f"soft_faithful_{t:g}"])
                                         if nz.sum() > 2 else float("nan") for t in temperatures}
     return df, rho

@@ -264,3 +264,29 @@ def test_design_schema_is_pydantic_and_gives_the_parameter_kinds():
         DesignSpace({"digits": {"index": {"j2": {"stiffness": 1}}}})
     with pytest.raises(DesignError, match="design.digits.thumb.j0: expected a mapping"):
         DesignSpace({"digits": {"thumb": {"j0": [1, 2]}}})
+
+
+def test_designs_near_the_template_span_template_to_uniform():
+    """random_values_near_template: every value inside its bounds, continuous values on the segment
+    from the template to a uniform draw, so the draws lie nearer the template than uniform ones."""
+    from handopt.study import load_config
+
+    space = load_config("studies/robot_hand.yaml").space()
+    rng = np.random.default_rng(4)
+    cont = [p for p in space.sampled if p.kind == "float" and p.name != "n_actuators"]
+    near, unif = [], []
+    for _ in range(40):
+        v = space.random_values_near_template(rng)
+        assert set(v) == {p.name for p in space.sampled}
+        for p in space.sampled:
+            if p.kind == "cat":
+                assert v[p.name] in p.choices
+            else:
+                assert p.low <= v[p.name] <= p.high, p.name
+        t = space.template(v["n_actuators"])
+        u = space.random_values(rng)
+        scale = np.array([p.high - p.low for p in cont])
+        near.append(np.abs([(v[p.name] - t[p.name]) for p in cont]) / scale)
+        unif.append(np.abs([(u[p.name] - t[p.name]) for p in cont]) / scale)
+    near, unif = np.mean(near, 1), np.mean(unif, 1)
+    assert near.mean() < 0.7 * unif.mean() and near.min() < 0.1 * unif.mean()

@@ -100,15 +100,66 @@ def test_weighted_soft_ai_gradients_in_points_and_weights():
     assert torch.autograd.gradcheck(lambda x, ww: soft_ai(x, g, c, 0.3, weights=ww), (X, w))
 
 
-def test_gate_is_a_logistic_in_the_error(manifold):
+def test_gate_is_a_smoothstep_with_compact_support(manifold):
+    from handopt.metric import DEFAULT_GATE_BAND as b
+
     thr = manifold.faithful_threshold
-    e = torch.tensor([0.0, thr, 2 * thr], dtype=torch.float64)
+    e = torch.tensor([0.0, (1 - b) * thr, thr, (1 + b) * thr, 2 * thr], dtype=torch.float64)
     w = faithful_gate(e, thr)
-    assert float(w[1]) == pytest.approx(0.5) and float(w[0]) > 0.999 and float(w[2]) < 1e-3
+    assert w.tolist() == pytest.approx([1.0, 1.0, 0.5, 0.0, 0.0], abs=1e-12)
+    # monotone, and C1: the slope vanishes at both ends of the band and is largest at the threshold
+    x = torch.linspace(0.5 * thr, 1.5 * thr, 2001, dtype=torch.float64).requires_grad_(True)
+    g = faithful_gate(x, thr)
+    (d,) = torch.autograd.grad(g.sum(), x)
+    assert (torch.diff(g.detach()) <= 0).all() and (d <= 0).all()
+    edge = ((x.detach() - (1 - b) * thr).abs() < 1e-3 * thr) | ((x.detach() - (1 + b) * thr).abs() < 1e-3 * thr)
+    assert d[edge].abs().max() < 0.1 * d.abs().max()
+    assert float(x.detach()[d.abs().argmax()]) == pytest.approx(thr, rel=1e-3)
+    assert float(faithful_gate(torch.tensor([1.1 * thr]), thr, band=0.2)) > 0 == float(faithful_gate(torch.tensor([1.1 * thr]), thr))
     with pytest.raises(ValueError, match="threshold"):
         faithful_gate(e, 0.0)
-    with pytest.raises(ValueError, match="scale"):
-        faithful_gate(e, thr, -1.0)
+    for bad in (-1.0, 0.0, 1.0, float("nan")):
+        with pytest.raises(ValueError, match="band"):
+            faithful_gate(e, thr, bad)
+
+
+def test_gate_band_is_the_thresholds_own_uncertainty(manifold):
+    """The default band is the half-width of the threshold's 95 % bootstrap interval (whole human
+    test trials resampled) on the shipped manifold, to a hundredth of the threshold."""
+    from handopt.manifold.frozen import faithful_threshold_interval
+    from handopt.metric import DEFAULT_GATE_BAND
+
+    lo, hi = faithful_threshold_interval(manifold, n_boot=500)
+    thr = manifold.faithful_threshold
+    assert lo < thr < hi
+    assert abs((hi - lo) / 2 / thr - DEFAULT_GATE_BAND) < 0.01, (lo / thr, hi / thr)
+    assert faithful_threshold_interval(manifold, n_boot=500) == (lo, hi)          # seeded
+    from handopt.errors import HandoptError
+
+    with pytest.raises(HandoptError, match="level"):
+        faithful_threshold_interval(manifold, level=1.5)
+
+
+def test_soft_faithful_ai_is_zero_exactly_where_no_pose_is_near_faithful(manifold):
+    """A design without a pose inside the gate's band has soft faithful AI exactly 0, as its hard
+    one; the soft faithful AI is never above the soft paper AI."""
+    from handopt.metric import DEFAULT_GATE_BAND
+
+    thr = manifold.faithful_threshold
+    zero = near = 0
+    for seed in range(12):
+        Y = _poses(random_hand(seed), manifold, 1500, seed)
+        err = manifold.reconstruction_error(Y, fast=False)
+        soft_f = float(manifold.soft_faithful_ai(Y))
+        X = manifold.gp.project(Y)
+        assert soft_f <= float(soft_ai(X, manifold.grid, manifold.confidence, 0.25)) + 1e-9
+        if float(err.min()) >= (1 + DEFAULT_GATE_BAND) * thr:
+            assert soft_f == 0.0 and manifold.faithful_ai(Y) == 0.0
+            zero += 1
+        elif float(err.min()) < thr:
+            assert soft_f > 0
+            near += 1
+    assert zero >= 3, zero     # the random hands are mostly far from faithful
 
 
 def test_soft_faithful_ai_gradients_match_central_differences(manifold):
@@ -209,8 +260,22 @@ def test_surrogate_table_has_the_faithful_columns(manifold):
     df, rho = soft_hard_table(load_config("studies/robot_hand.yaml").space(), manifold, n_designs=8, n_samples=1500,
                               temperatures=(0.25,), seed=2)
     assert (df.hard_faithful <= df.hard + 1e-12).all() and (df["soft_faithful_0.25"] <= df["soft_0.25"] + 1e-12).all()
-    assert set(df.attrs) >= {"rho_faithful", "rho_faithful_nonzero", "n_faithful_zero", "rho_faithful_ceiling"}
+    assert set(df.attrs) >= {"rho_faithful", "rho_faithful_nonzero", "n_faithful_zero", "n_faithful_zero_soft"}
     assert df.attrs["n_faithful_zero"] == int((df.hard_faithful == 0).sum())
-    r = df.attrs["rho_faithful"][0.25]
-    if df["soft_faithful_0.25"].nunique() == len(df):   # no ties on the soft side: rho cannot pass the ceiling
-        assert np.isnan(r) or r <= df.attrs["rho_faithful_ceiling"] + 1e-12
+    # a soft 0 is a hard 0 (the gate is 1 below the band), not the other way round
+    assert df.attrs["n_faithful_zero_soft"][0.25] == int((df["soft_faithful_0.25"] == 0).sum())
+    assert (df.loc[df["soft_faithful_0.25"] == 0, "hard_faithful"] == 0).all()
+
+
+def test_soft_and_hard_faithful_ai_rank_designs_alike(manifold):
+    """Spearman rho of soft vs hard faithful AI over 30 random designs between the human-like
+    template and uniform designs (faithful AI from 0 to tens of percent), 2 000 samples each."""
+    from handopt.refine import soft_hard_table
+    from handopt.study import load_config
+
+    df, _ = soft_hard_table(load_config("studies/robot_hand.yaml").space(), manifold, n_designs=30, n_samples=2000,
+                            temperatures=(0.1,), seed=5, population="template")
+    assert (df.hard_faithful > 0).sum() >= 10 and df.hard_faithful.max() > 10      # a real spread
+    assert df.attrs["rho_faithful"][0.1] >= 0.9, df.attrs
+    with pytest.raises(Exception, match="population"):
+        soft_hard_table(load_config("studies/robot_hand.yaml").space(), manifold, n_designs=1, population="near")

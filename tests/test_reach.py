@@ -66,6 +66,23 @@ def test_distance_orders_the_reference_hands_and_counts_never_reverse(reach):
     assert [counts[n] for n in order] == sorted(counts[n] for n in order), (med, counts)
 
 
+def test_more_freedom_never_brings_a_hand_farther(manifold, reach):
+    """The Michelangelo with its thumb drive pinned at the rest rotation (45 deg) is one hand whose
+    motions both the Michelangelo (the thumb drive freed) and its 5-DoF variant (the digits freed)
+    contain: neither may be farther from any grasp (up to the optimiser's tolerance).  The two
+    supersets themselves are not nested, so their order is an outcome, not an invariant."""
+    import math
+
+    pinned = copy.deepcopy(get_hand("michelangelo"))
+    k = list(pinned.actuation.names).index("thumb_drive")
+    pinned.actuation.ranges[k] = [math.radians(45.0), math.radians(45.0)]
+    d_pin = grasp_reach_spec(pinned, manifold).table.set_index("grasp").distance
+    for n in ("michelangelo", "michelangelo-5dof"):
+        d = reach[n].table.set_index("grasp").distance
+        assert (d <= d_pin * 1.01 + 1e-3).all(), (n, (d - d_pin).max())
+        assert d.median() < d_pin.median(), n
+
+
 @pytest.mark.parametrize("seed", [1, 2])
 def test_random_dh_hands_reach_no_grasp(manifold, seed):
     r = grasp_reach_spec(random_hand(seed), manifold, n_samples=10000, steps=60)

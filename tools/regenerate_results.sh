@@ -61,6 +61,7 @@ $H score $R/robot_hand_best.urdf --tip thumb_tip --tip index_tip --tip middle_ti
 $H coupling studies/robot_hand.yaml --actuators 2 -o $R/coupling_fit_2act.yaml
 $H coupling studies/robot_hand.yaml --actuators 3 -o $R/coupling_fit_3act.yaml
 $H surrogate studies/robot_hand.yaml -o $R/soft_vs_hard.png
+$H surrogate studies/robot_hand.yaml --population template -o $R/soft_vs_hard_template.png
 OMP_NUM_THREADS=2 $H bench --parts projection evaluation -o $R/bench.json
 OMP_NUM_THREADS=2 HANDOPT_AMX=0 $H bench --parts projection evaluation -o $R/bench_noamx.json
 OMP_NUM_THREADS=2 HANDOPT_AMX=0 HANDOPT_AVX512=0 ATEN_CPU_CAPABILITY=avx2 MKL_ENABLE_INSTRUCTIONS=AVX2 \

@@ -148,14 +148,14 @@ class FrozenManifold:
             out.append((h["s_rbf"] * torch.exp(-0.5 * h["g_x"] * d2) + h["s_bias"]) @ w + gp.y_mean)
         return torch.cat(out)
 
-    def soft_faithful_ai(self, Y: torch.Tensor, temperature: float = 0.25, scale: float | None = None) -> torch.Tensor:
+    def soft_faithful_ai(self, Y: torch.Tensor, temperature: float = 0.25, band: float | None = None) -> torch.Tensor:
         """Soft faithful AI (0-d tensor, differentiable in Y): soft AI with each point weighted by
         :func:`~handopt.metric.faithful_gate` of its reconstruction error (dense projection)."""
         Y = check_poses(torch.as_tensor(Y), "Y").to(torch.float64)
         if Y.shape[0] == 0:
             return torch.zeros((), dtype=torch.float64)
         X = self.gp.project(Y)
-        w = faithful_gate((self.posterior_mean(X) - Y).norm(dim=1), self.faithful_threshold, scale)
+        w = faithful_gate((self.posterior_mean(X) - Y).norm(dim=1), self.faithful_threshold, band)
         return soft_ai(X, self.grid, self.confidence, temperature, weights=w)
 
     def reconstruction_error(self, Y, fast: bool = True) -> torch.Tensor:
@@ -217,13 +217,45 @@ class FrozenManifold:
         return fm
 
 
-def faithful_threshold_of(fm: FrozenManifold, percentile: float = DEFAULT_FAITHFUL_PERCENTILE) -> float:
-    """The ``percentile`` of the human test set's reconstruction errors (dense projection)."""
-    if not 0 < percentile <= 100:
-        raise HandoptError(f"faithful percentile: expected 0 < p <= 100, got {percentile!r}")
+def _human_test_errors(fm: FrozenManifold) -> np.ndarray:
+    """Reconstruction errors (dense projection) of the human test set's poses."""
     Y = torch.as_tensor(fm.extras["Y_test"], dtype=torch.float64)
     X = fm.gp.project(Y)
-    return float(np.percentile((fm.gp.predictive_mean(X) - Y).norm(dim=1).numpy(), percentile))
+    return (fm.gp.predictive_mean(X) - Y).norm(dim=1).numpy()
+
+
+def _check_percentile(percentile) -> None:
+    if not (isinstance(percentile, (int, float)) and 0 < percentile <= 100):
+        raise HandoptError(f"faithful percentile: expected 0 < p <= 100, got {percentile!r}")
+
+
+def faithful_threshold_of(fm: FrozenManifold, percentile: float = DEFAULT_FAITHFUL_PERCENTILE) -> float:
+    """The ``percentile`` of the human test set's reconstruction errors (dense projection)."""
+    _check_percentile(percentile)
+    return float(np.percentile(_human_test_errors(fm), percentile))
+
+
+def faithful_threshold_interval(fm: FrozenManifold, percentile: float = DEFAULT_FAITHFUL_PERCENTILE,
+                                level: float = 0.95, n_boot: int = 2000, seed: int = 0) -> tuple[float, float]:
+    """Bootstrap ``level`` interval of the threshold (the ``percentile`` of the human test set's
+    reconstruction errors), resampling whole trials (grasp x subject: the poses of one recorded
+    motion are not independent).  How uncertain the threshold is, given the human data; the soft
+    faithful gate's band (``handopt.metric.DEFAULT_GATE_BAND``) is its half-width."""
+    _check_percentile(percentile)
+    if not (isinstance(level, (int, float)) and 0 < level < 1):
+        raise HandoptError(f"level: expected 0 < level < 1, got {level!r}")
+    if not (isinstance(n_boot, (int, np.integer)) and n_boot >= 10):
+        raise HandoptError(f"n_boot: expected an integer >= 10, got {n_boot!r}")
+    e = _human_test_errors(fm)
+    keys = np.stack([np.asarray(fm.extras["test_grasp"]), np.asarray(fm.extras["test_subject"])], 1)
+    _, trial = np.unique(keys, axis=0, return_inverse=True)
+    groups = [np.flatnonzero(trial == k) for k in range(int(trial.max()) + 1)]
+    rng = np.random.default_rng(seed)
+    boot = [np.percentile(e[np.concatenate([groups[i] for i in rng.integers(0, len(groups), len(groups))])], percentile)
+            for _ in range(int(n_boot))]
+    a = 100.0 * (1.0 - level) / 2.0
+    lo, hi = np.percentile(boot, [a, 100.0 - a])
+    return float(lo), float(hi)
 
 
 @functools.lru_cache(maxsize=4)
