@@ -24,7 +24,8 @@ FLAGS = {"tips": "--tip", "palm": "--palm", "actuation": "--actuation", "hand_le
          "samples": "--samples", "lengths": "--sweep-length", "storage": "--storage", "n_trials": "--n-trials",
          "workers": "--workers", "study_name": "--study", "which": "--trial", "manifold": "--manifold",
          "allow_new_manifold": "--allow-new-manifold", "open_posture": "--open-posture",
-         "palm_frame": "--palm-frame", "tip_frame": "--tip-frame", "tip_rotations": "--tip-rotation"}
+         "palm_frame": "--palm-frame", "tip_frame": "--tip-frame", "tip_rotations": "--tip-rotation",
+         "gate_band": "--gate-band"}
 
 
 def flag_message(msg: str, flags: dict | None = None) -> str:
@@ -538,7 +539,7 @@ def cmd_refine(args):
     try:
         rows = refine_trials(study, cfg, _manifold(args), args.trials, add=not args.no_add, steps=args.steps,
                              lr=args.lr, temperature=args.temperature, soft_samples=args.soft_samples,
-                             check_every=args.check_every, kinds=kinds,
+                             check_every=args.check_every, kinds=kinds, gate_band=args.gate_band,
                              **({"objective": args.objective} if args.objective else {}))
     except RefineError as e:
         raise CLIError(str(e)) from None
@@ -607,6 +608,9 @@ def _add_refine_parser(sub):
     r.add_argument("--temperature", type=float, default=0.25, help="soft AI temperature in cell widths")
     r.add_argument("--objective", choices=["ai", "ai_faithful"],
                    help="what to climb and keep: the paper's AI or the faithful AI (default: the study's first objective)")
+    r.add_argument("--gate-band", type=float, default=None,
+                   help="faithful objective: the soft gate's half-width as a fraction of the threshold "
+                        "(default: refinement's wider band; handopt.refine.REFINE_GATE_BAND)")
     r.add_argument("--soft-samples", type=int, default=4000,
                    help="actuator samples in the soft AI (a subset of the study's samples)")
     r.add_argument("--check-every", type=int, default=5, help="hard AI check every N steps (the best is kept)")

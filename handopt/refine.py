@@ -54,6 +54,14 @@ KINDS = {
     "shape": ("curl_deg", "breadth_ratio"),
 }
 ALL_KINDS = tuple(KINDS)
+# The faithful objective's gate band while climbing (handopt.metric.faithful_gate): wider than the
+# scoring default (0.05, the threshold's own uncertainty), as refinement's temperature (0.25) is
+# wider than the best-ranking one (0.1): poses up to 20 % beyond the threshold then pull the design
+# toward faithful poses.  Measured on four front designs (faithful_hand #124, #100, robot_hand #144,
+# #148; 40 steps): band 0.05 refined them to 5.4 / 49.4 / 57.1 / 42.1 % hard faithful AI, 0.1 to
+# 5.3 / 52.1 / 61.7 / 41.9, 0.2 to 6.5 / 51.4 / 61.6 / 41.7.  The kept design is always the best
+# *hard* faithful AI seen, so the band changes the path, never what is reported.
+REFINE_GATE_BAND = 0.2
 
 
 class RefineError(HandoptError):
@@ -202,7 +210,7 @@ def normalised_samples(spec, sampling, seed: int, n: int | None) -> np.ndarray:
 def refine_values(space: DesignSpace, values: Mapping, manifold, sampling, seed: int, n_samples: int | None,
                   steps: int = 40, lr: float = 0.03, temperature: float = 0.25, soft_samples: int = 4000,
                   check_every: int = 5, kinds: Sequence[str] = ALL_KINDS, progress=None,
-                  objective: str = "ai") -> RefineResult:
+                  objective: str = "ai", gate_band: float | None = None) -> RefineResult:
     """Refine one design (see the module docstring); ``progress``: a callable(step) or None.
     ``objective``: ``ai`` (the paper's AI: climb the soft AI, keep the best hard AI) or
     ``ai_faithful`` (climb the soft faithful AI, keep the best hard faithful AI, so the design
@@ -217,6 +225,8 @@ def refine_values(space: DesignSpace, values: Mapping, manifold, sampling, seed:
             raise RefineError(f"{name}: expected an integer >= {lo}, got {v!r}")
     if not (isinstance(lr, (int, float)) and 0 < lr <= 0.5):
         raise RefineError(f"lr: expected 0 < lr <= 0.5 (a fraction of each parameter's range), got {lr!r}")
+    if gate_band is not None and not (isinstance(gate_band, (int, float)) and 0 < gate_band < 1):
+        raise RefineError(f"gate_band: expected 0 < band < 1 (a fraction of the faithful threshold), got {gate_band!r}")
     t0 = time.perf_counter()
     vals = space.complete(values)
     wrt = refinable(space, vals, kinds)
@@ -232,7 +242,8 @@ def refine_values(space: DesignSpace, values: Mapping, manifold, sampling, seed:
     spec0 = space.build(vals, sampling).spec
     s_all = normalised_samples(spec0, sampling, seed, n_samples)
     s = s_all[:: max(1, len(s_all) // soft_samples)][:soft_samples]
-    obj = SoftObjective(space, vals, wrt, manifold, s, temperature, faithful=objective == "ai_faithful")
+    obj = SoftObjective(space, vals, wrt, manifold, s, temperature, faithful=objective == "ai_faithful",
+                        gate_band=REFINE_GATE_BAND if gate_band is None else gate_band)
     lo = np.array([space.by_name[n].low for n in wrt], float)
     hi = np.array([space.by_name[n].high for n in wrt], float)
     z = torch.tensor((np.array([vals[n] for n in wrt], float) - lo) / (hi - lo), dtype=torch.float64)
@@ -472,6 +483,7 @@ def refine_trials(study, cfg, manifold, which="pareto", add: bool = True, progre
                               "refine": json.dumps({"steps": r.steps, "params": r.params, "history": r.history,
                                                     "objective": kw["objective"],
                                                     "temperature": kw.get("temperature", 0.25),
+                                                    "gate_band": kw.get("gate_band") or REFINE_GATE_BAND,
                                                     "soft_start": r.soft_start, "soft_end": r.soft_end})})
                 params = {k: r.values[k] for k in t.distributions}
                 ft = optuna.trial.create_trial(params=params, distributions=t.distributions,

@@ -134,7 +134,7 @@ def test_refine_never_returns_a_worse_design(manifold):
 def test_refine_rejects_bad_options(manifold):
     space, v = _design()
     for kw, field in (({"steps": 0}, "steps"), ({"lr": 2.0}, "lr"), ({"soft_samples": 3}, "soft_samples"),
-                      ({"temperature": 0.0}, "temperature")):
+                      ({"temperature": 0.0}, "temperature"), ({"gate_band": 1.5, "objective": "ai_faithful"}, "gate_band")):
         with pytest.raises(ValueError, match=field):
             refine_values(space, v, manifold, Sampling("random", n=200), 0, 200, **kw)
 
