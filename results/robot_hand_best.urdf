@@ -2,15 +2,15 @@
 <robot name="faithful_hand-refined-195">
   <link name="palm">
     <visual>
-      <origin xyz="-0.01481974362737359 0.008725052249411079 -0.018245503345487957" rpy="0.0 2.385756823627003 2.6094898799635566" />
+      <origin xyz="-0.014746903407664451 0.008623838858994419 -0.01852" rpy="0.0 2.3965233741400254 2.6124321955365795" />
       <geometry>
-        <cylinder radius="0.008334" length="0.05014577670218084" />
+        <cylinder radius="0.008334" length="0.05039175157824493" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="-0.01481974362737359 0.008725052249411079 -0.018245503345487957" rpy="0.0 2.385756823627003 2.6094898799635566" />
+      <origin xyz="-0.014746903407664451 0.008623838858994419 -0.01852" rpy="0.0 2.3965233741400254 2.6124321955365795" />
       <geometry>
-        <cylinder radius="0.008334" length="0.05014577670218084" />
+        <cylinder radius="0.008334" length="0.05039175157824493" />
       </geometry>
     </collision>
     <visual>
@@ -74,15 +74,15 @@
   </link>
   <link name="thumb_l1">
     <visual>
-      <origin xyz="0.023866394004032093 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.023589004672234532 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.047732788008064186" />
+        <cylinder radius="0.008334" length="0.047178009344469064" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.023866394004032093 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.023589004672234532 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.047732788008064186" />
+        <cylinder radius="0.008334" length="0.047178009344469064" />
       </geometry>
     </collision>
     <inertial>
@@ -116,15 +116,15 @@
   </link>
   <link name="index_l1">
     <visual>
-      <origin xyz="0.02149316456129022 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.021547713413366077 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04298632912258044" />
+        <cylinder radius="0.008334" length="0.043095426826732154" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.02149316456129022 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.021547713413366077 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04298632912258044" />
+        <cylinder radius="0.008334" length="0.043095426826732154" />
       </geometry>
     </collision>
     <inertial>
@@ -134,15 +134,15 @@
   </link>
   <link name="index_l2">
     <visual>
-      <origin xyz="0.011782466433407931 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.011793664834952576 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.023564932866815862" />
+        <cylinder radius="0.008334" length="0.023587329669905153" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.011782466433407931 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.011793664834952576 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.023564932866815862" />
+        <cylinder radius="0.008334" length="0.023587329669905153" />
       </geometry>
     </collision>
     <inertial>
@@ -152,15 +152,15 @@
   </link>
   <link name="index_l3">
     <visual>
-      <origin xyz="0.006604073531194953 0.0 0.003241" rpy="0.0 1.1145698497063068 0.0" />
+      <origin xyz="0.006566502334508149 0.0 0.003241" rpy="0.0 1.112309433576926 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.014712969544647304" />
+        <cylinder radius="0.008334" length="0.01464555002846953" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.006604073531194953 0.0 0.003241" rpy="0.0 1.1145698497063068 0.0" />
+      <origin xyz="0.006566502334508149 0.0 0.003241" rpy="0.0 1.112309433576926 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.014712969544647304" />
+        <cylinder radius="0.008334" length="0.01464555002846953" />
       </geometry>
     </collision>
     <inertial>
@@ -176,15 +176,15 @@
   </link>
   <link name="middle_l1">
     <visual>
-      <origin xyz="0.022006736889505538 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.022098165775853384 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.044013473779011075" />
+        <cylinder radius="0.008334" length="0.04419633155170677" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.022006736889505538 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.022098165775853384 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.044013473779011075" />
+        <cylinder radius="0.008334" length="0.04419633155170677" />
       </geometry>
     </collision>
     <inertial>
@@ -194,15 +194,15 @@
   </link>
   <link name="middle_l2">
     <visual>
-      <origin xyz="0.013740837029416579 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013540626573408314 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.027481674058833158" />
+        <cylinder radius="0.008334" length="0.027081253146816628" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.013740837029416579 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013540626573408314 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.027481674058833158" />
+        <cylinder radius="0.008334" length="0.027081253146816628" />
       </geometry>
     </collision>
     <inertial>
@@ -212,15 +212,15 @@
   </link>
   <link name="middle_l3">
     <visual>
-      <origin xyz="0.008364191655814817 0.0 0.003241" rpy="0.0 1.2011249554222299 0.0" />
+      <origin xyz="0.008448398490395175 0.0 0.003241" rpy="0.0 1.2044872776285978 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01794032140795724" />
+        <cylinder radius="0.008334" length="0.018097460380120906" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.008364191655814817 0.0 0.003241" rpy="0.0 1.2011249554222299 0.0" />
+      <origin xyz="0.008448398490395175 0.0 0.003241" rpy="0.0 1.2044872776285978 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01794032140795724" />
+        <cylinder radius="0.008334" length="0.018097460380120906" />
       </geometry>
     </collision>
     <inertial>
@@ -236,15 +236,15 @@
   </link>
   <link name="ring_l1">
     <visual>
-      <origin xyz="0.01837794333378344 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.019683159357727624 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03675588666756688" />
+        <cylinder radius="0.008334" length="0.03936631871545525" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.01837794333378344 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.019683159357727624 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03675588666756688" />
+        <cylinder radius="0.008334" length="0.03936631871545525" />
       </geometry>
     </collision>
     <inertial>
@@ -254,15 +254,15 @@
   </link>
   <link name="ring_l2">
     <visual>
-      <origin xyz="0.01761448324690365 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.016901711479308613 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.0352289664938073" />
+        <cylinder radius="0.008334" length="0.03380342295861723" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.01761448324690365 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.016901711479308613 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.0352289664938073" />
+        <cylinder radius="0.008334" length="0.03380342295861723" />
       </geometry>
     </collision>
     <inertial>
@@ -272,15 +272,15 @@
   </link>
   <link name="ring_l3">
     <visual>
-      <origin xyz="0.0086180404179803 0.0 0.003241" rpy="0.0 1.2110865280374332 0.0" />
+      <origin xyz="0.008141174145986009 0.0 0.003241" rpy="0.0 1.1919291044378042 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.018414635662531265" />
+        <cylinder radius="0.008334" length="0.017525158769639837" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.0086180404179803 0.0 0.003241" rpy="0.0 1.2110865280374332 0.0" />
+      <origin xyz="0.008141174145986009 0.0 0.003241" rpy="0.0 1.1919291044378042 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.018414635662531265" />
+        <cylinder radius="0.008334" length="0.017525158769639837" />
       </geometry>
     </collision>
     <inertial>
@@ -296,15 +296,15 @@
   </link>
   <link name="little_l1">
     <visual>
-      <origin xyz="0.016941114569909432 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.017472088569900547 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.033882229139818865" />
+        <cylinder radius="0.008334" length="0.034944177139801094" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.016941114569909432 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.017472088569900547 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.033882229139818865" />
+        <cylinder radius="0.008334" length="0.034944177139801094" />
       </geometry>
     </collision>
     <inertial>
@@ -314,15 +314,15 @@
   </link>
   <link name="little_l2">
     <visual>
-      <origin xyz="0.011551860251980326 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.011295288059265938 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.023103720503960652" />
+        <cylinder radius="0.008334" length="0.022590576118531876" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.011551860251980326 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.011295288059265938 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.023103720503960652" />
+        <cylinder radius="0.008334" length="0.022590576118531876" />
       </geometry>
     </collision>
     <inertial>
@@ -332,15 +332,15 @@
   </link>
   <link name="little_l3">
     <visual>
-      <origin xyz="0.0071579173980641595 0.0 0.003241" rpy="0.0 1.1456285328370424 0.0" />
+      <origin xyz="0.006911125822111529 0.0 0.003241" rpy="0.0 1.132292541165795 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01571494352233053" />
+        <cylinder radius="0.008334" length="0.01526666186552342" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.0071579173980641595 0.0 0.003241" rpy="0.0 1.1456285328370424 0.0" />
+      <origin xyz="0.006911125822111529 0.0 0.003241" rpy="0.0 1.132292541165795 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01571494352233053" />
+        <cylinder radius="0.008334" length="0.01526666186552342" />
       </geometry>
     </collision>
     <inertial>
@@ -430,180 +430,180 @@
     <parent link="thumb_base" />
     <child link="thumb_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="-0.33601056011827024 4.114942569285489e-17 0.9418582183582657" />
-    <limit lower="-0.19859771220478528" upper="0.37540814054875304" effort="1.0" velocity="1.0" />
+    <axis xyz="-0.3534611709418112 4.328650916167645e-17 0.9354491972504139" />
+    <limit lower="-0.19198837062935176" upper="0.37139131419631927" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="thumb_j1" type="revolute">
     <parent link="thumb_l0" />
     <child link="thumb_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9982062886931725 0.05986823208850311" />
-    <limit lower="-0.017791144557816132" upper="0.6054898860871293" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.0858443823438932" offset="0.19785506558609922" />
+    <axis xyz="0.0 0.9986641973425706 0.0516703101027977" />
+    <limit lower="-0.01516163578599084" upper="0.6361794355874532" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="1.1561316265335184" offset="0.2068021914252416" />
   </joint>
   <joint name="thumb_j2" type="revolute">
     <parent link="thumb_l1" />
     <child link="thumb_l2" />
-    <origin xyz="0.047732788008064186 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9864423208197262 0.16410834133520585" />
-    <limit lower="0.06150522965376562" upper="0.7275256903155958" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.1603025604475854" offset="0.29193866362401066" />
+    <origin xyz="0.047178009344469064 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9881464721634583 0.15351400441299062" />
+    <limit lower="0.06431752559499769" upper="0.7586085454169557" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="1.2323678657969277" offset="0.3009178241653215" />
   </joint>
   <joint name="index_j0" type="revolute">
     <parent link="index_base" />
     <child link="index_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.06478542652851794" upper="0.20360387276001002" effort="1.0" velocity="1.0" />
+    <limit lower="-0.06642175703323726" upper="0.214606661382292" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="index_j1" type="revolute">
     <parent link="index_l0" />
     <child link="index_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9909042772993807 -0.13456861903799133" />
-    <limit lower="0.1612364771846114" upper="1.2667522904479116" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="4.119075597253346" offset="0.42809254665587926" />
+    <axis xyz="0.0 0.9925519387083866 -0.12182220227127377" />
+    <limit lower="0.15192146654724428" upper="1.34726711333482" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.2534689321708905" offset="0.4344443465083223" />
   </joint>
   <joint name="index_j2" type="revolute">
     <parent link="index_l1" />
     <child link="index_l2" />
-    <origin xyz="0.04298632912258044 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9997703479779655 -0.02143014941660314" />
-    <limit lower="0.03968948659490087" upper="0.9382334769763285" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.3479128741845297" offset="0.25658545012926204" />
+    <origin xyz="0.043095426826732154 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9999344691036895 -0.011448034692587471" />
+    <limit lower="0.0582342125077338" upper="1.0404211745944427" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="3.4949738094972482" offset="0.29037651371968765" />
   </joint>
   <joint name="index_j3" type="revolute">
     <parent link="index_l2" />
     <child link="index_l3" />
-    <origin xyz="0.023564932866815862 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9854063999539293 0.1702181744991901" />
-    <limit lower="0.06025360922615537" upper="0.9641822363492389" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.3679756589376106" offset="0.27844934882809474" />
+    <origin xyz="0.023587329669905153 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9865076250059913 0.16371531939631845" />
+    <limit lower="0.04687637330942798" upper="1.0360654395524171" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="3.5198898097927303" offset="0.2806736390392484" />
   </joint>
   <joint name="middle_j0" type="revolute">
     <parent link="middle_base" />
     <child link="middle_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.07318045424901033" upper="0.21891319776802903" effort="1.0" velocity="1.0" />
+    <limit lower="-0.07142720520147629" upper="0.20901049984852504" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="middle_j1" type="revolute">
     <parent link="middle_l0" />
     <child link="middle_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.990982592057196 -0.13399067967437542" />
-    <limit lower="-0.05568478528461343" upper="1.3544446552184584" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.827662055527354" offset="0.29760571689958926" />
+    <axis xyz="0.0 0.9891884220282556 -0.14665014737547857" />
+    <limit lower="-0.042570204476895454" upper="1.2642621549164077" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.659973804736058" offset="0.2902787007074912" />
   </joint>
   <joint name="middle_j2" type="revolute">
     <parent link="middle_l1" />
     <child link="middle_l2" />
-    <origin xyz="0.044013473779011075 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9983060909554344 0.05818031248867574" />
-    <limit lower="-0.038623657795607516" upper="1.3264711603936894" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.6734833460525325" offset="0.30338397639370157" />
+    <origin xyz="0.04419633155170677 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.998800207608364 0.04897086155551234" />
+    <limit lower="-0.04158070463721222" upper="1.2163253786886692" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.485509832216035" offset="0.278806726581722" />
   </joint>
   <joint name="middle_j3" type="revolute">
     <parent link="middle_l2" />
     <child link="middle_l3" />
-    <origin xyz="0.027481674058833158 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9982985728155572 0.058309171786448635" />
-    <limit lower="-0.0738194764417897" upper="1.0389269021901697" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="4.146016184630811" offset="0.19478195047365598" />
+    <origin xyz="0.027081253146816628 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9986178450577587 0.05255853434217983" />
+    <limit lower="-0.08534974394975275" upper="1.066730808836357" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.099516195841236" offset="0.18694732476423492" />
   </joint>
   <joint name="ring_j0" type="revolute">
     <parent link="ring_base" />
     <child link="ring_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.10791435891107669" upper="0.1593416434985398" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="0.9149668284952187" offset="-0.04095667077902025" />
+    <limit lower="-0.10945552758684401" upper="0.13632336993177963" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="0.8764117416907327" offset="-0.04685588627211683" />
   </joint>
   <joint name="ring_j1" type="revolute">
     <parent link="ring_l0" />
     <child link="ring_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9937044779190878 -0.11203307798839261" />
-    <limit lower="0.03062526759272371" upper="1.3079095590184993" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.3728587821253475" offset="0.35063305963543073" />
+    <axis xyz="0.0 0.9918268973150471 -0.12759077459756626" />
+    <limit lower="0.055846554178911344" upper="1.2312008902707765" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.191142328319591" offset="0.35520813729238787" />
   </joint>
   <joint name="ring_j2" type="revolute">
     <parent link="ring_l1" />
     <child link="ring_l2" />
-    <origin xyz="0.03675588666756688 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9998438166713999 0.01767320751782751" />
-    <limit lower="0.054795350424232184" upper="1.4034673384803211" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.617258809778631" offset="0.3926884475090772" />
+    <origin xyz="0.03936631871545525 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.99984786485515 0.01744268169169294" />
+    <limit lower="0.06630742968186067" upper="1.281538871364307" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.333338277268293" offset="0.3758256720197148" />
   </joint>
   <joint name="ring_j3" type="revolute">
     <parent link="ring_l2" />
     <child link="ring_l3" />
-    <origin xyz="0.0352289664938073 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9944258198952822 0.10543855426548564" />
-    <limit lower="0.053102461811369975" upper="1.1050672285283363" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="3.601463980653711" offset="0.31665923187705747" />
+    <origin xyz="0.03380342295861723 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9938700565236291 0.11055456004036349" />
+    <limit lower="0.05946820336100405" upper="1.0254479909756737" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="3.444543191659759" offset="0.3055022967370337" />
   </joint>
   <joint name="little_j0" type="revolute">
     <parent link="little_base" />
     <child link="little_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.15131957717887892" upper="0.1190800881460177" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="0.9257293455631922" offset="-0.08357428315892546" />
+    <limit lower="-0.15014008663604803" upper="0.10641933868491063" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="0.9148535332480159" offset="-0.08479465558744638" />
   </joint>
   <joint name="little_j1" type="revolute">
     <parent link="little_l0" />
     <child link="little_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9985178612158925 -0.05442500190941422" />
-    <limit lower="0.17453292519943295" upper="1.613135388497087" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.925141143477274" offset="0.53495699131959" />
+    <axis xyz="0.0 0.9977829858958173 -0.06655158192580676" />
+    <limit lower="0.17453292519943295" upper="1.5177479794995083" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.789709194277508" offset="0.5166484666744902" />
   </joint>
   <joint name="little_j2" type="revolute">
     <parent link="little_l1" />
     <child link="little_l2" />
-    <origin xyz="0.033882229139818865 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9990087625605774 0.04451395654380854" />
-    <limit lower="0.11311753344495551" upper="1.3017398168680825" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.069319121504868" offset="0.4109121552408654" />
+    <origin xyz="0.034944177139801094 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9990866109796338 0.04273106318862112" />
+    <limit lower="0.14059533171380253" upper="1.2192515255624605" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="3.8463308407702756" offset="0.41532799395026787" />
   </joint>
   <joint name="little_j3" type="revolute">
     <parent link="little_l2" />
     <child link="little_l3" />
-    <origin xyz="0.023103720503960652 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.998328119985864 0.05780107996820103" />
-    <limit lower="-0.029779797902633496" upper="1.1517364297887573" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.044991116830115" offset="0.2662344894602059" />
+    <origin xyz="0.022590576118531876 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.997991828239177 0.06334280359934479" />
+    <limit lower="-0.024341229645919334" upper="1.0734441757112472" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="3.914542822126697" offset="0.2552636237800903" />
   </joint>
   <joint name="thumb_base" type="fixed">
     <parent link="palm" />
     <child link="thumb_base" />
-    <origin xyz="-0.02963948725474718 0.017450104498822158 -0.036491006690975915" rpy="-1.2912734820175558 0.243113404402236 0.569499694013619" />
+    <origin xyz="-0.029493806815328902 0.017247677717988838 -0.03704" rpy="-1.2809503635903519 0.28466567125551506 0.5565214894585918" />
   </joint>
   <joint name="thumb_f3" type="fixed">
     <parent link="thumb_l2" />
     <child link="thumb_l3" />
-    <origin xyz="0.027224399999999996 0.0 0.0" rpy="0.0 0.316993566879948 0.0" />
+    <origin xyz="0.027224399999999996 0.0 0.0" rpy="0.0 0.31459825603366887 0.0" />
   </joint>
   <joint name="index_base" type="fixed">
     <parent link="palm" />
     <child link="index_base" />
-    <origin xyz="0.033798999999999996 0.0203561 -0.011111999999999999" rpy="0.0 0.0 0.19371409518427768" />
+    <origin xyz="0.033798999999999996 0.0203561 -0.011111999999999999" rpy="0.0 0.0 0.1926232081885568" />
   </joint>
   <joint name="middle_base" type="fixed">
     <parent link="palm" />
     <child link="middle_base" />
-    <origin xyz="0.03361379999999999 0.0 -0.011111999999999999" rpy="0.0 0.0 0.02123544361892114" />
+    <origin xyz="0.03361379999999999 0.0 -0.011111999999999999" rpy="0.0 0.0 0.02240427631388984" />
   </joint>
   <joint name="ring_base" type="fixed">
     <parent link="palm" />
     <child link="ring_base" />
-    <origin xyz="0.02676139999999999 -0.0167066 -0.011111999999999999" rpy="0.0 0.0 -0.03451742081406493" />
+    <origin xyz="0.02676139999999999 -0.0167066 -0.011111999999999999" rpy="0.0 0.0 -0.035544866603080226" />
   </joint>
   <joint name="little_base" type="fixed">
     <parent link="palm" />
     <child link="little_base" />
-    <origin xyz="0.019168199999999993 -0.0326022 -0.011111999999999999" rpy="0.0 0.0 -0.21811787932741708" />
+    <origin xyz="0.019168199999999993 -0.0326022 -0.011111999999999999" rpy="0.0 0.0 -0.21733155230108483" />
   </joint>
   <joint name="thumb_tip_joint" type="fixed">
     <parent link="thumb_l3" />
@@ -613,21 +613,21 @@
   <joint name="index_tip_joint" type="fixed">
     <parent link="index_l3" />
     <child link="index_tip" />
-    <origin xyz="0.013208147062389906 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.013133004669016297 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="middle_tip_joint" type="fixed">
     <parent link="middle_l3" />
     <child link="middle_tip" />
-    <origin xyz="0.016728383311629635 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.01689679698079035 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="ring_tip_joint" type="fixed">
     <parent link="ring_l3" />
     <child link="ring_tip" />
-    <origin xyz="0.0172360808359606 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.016282348291972018 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="little_tip_joint" type="fixed">
     <parent link="little_l3" />
     <child link="little_tip" />
-    <origin xyz="0.014315834796128319 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.013822251644223058 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
 </robot>

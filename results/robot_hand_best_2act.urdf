@@ -2,15 +2,15 @@
 <robot name="two_drives-refined-0">
   <link name="palm">
     <visual>
-      <origin xyz="-0.016499616296409406 0.008994976785907655 -0.015387318980099785" rpy="0.0 2.25690436999032 2.642470818787362" />
+      <origin xyz="-0.016319919814095217 0.00874616312299928 -0.015157127057605226" rpy="0.0 2.256779078367561 2.6496240451440527" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04857639470784531" />
+        <cylinder radius="0.008334" length="0.04785702258824712" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="-0.016499616296409406 0.008994976785907655 -0.015387318980099785" rpy="0.0 2.25690436999032 2.642470818787362" />
+      <origin xyz="-0.016319919814095217 0.00874616312299928 -0.015157127057605226" rpy="0.0 2.256779078367561 2.6496240451440527" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04857639470784531" />
+        <cylinder radius="0.008334" length="0.04785702258824712" />
       </geometry>
     </collision>
     <visual>
@@ -74,15 +74,15 @@
   </link>
   <link name="thumb_l1">
     <visual>
-      <origin xyz="0.023061034072080665 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.02274117457431319 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04612206814416133" />
+        <cylinder radius="0.008334" length="0.04548234914862638" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.023061034072080665 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.02274117457431319 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04612206814416133" />
+        <cylinder radius="0.008334" length="0.04548234914862638" />
       </geometry>
     </collision>
     <inertial>
@@ -92,15 +92,15 @@
   </link>
   <link name="thumb_l2">
     <visual>
-      <origin xyz="0.015351264810861647 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.015484131299081803 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.030702529621723294" />
+        <cylinder radius="0.008334" length="0.030968262598163605" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.015351264810861647 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.015484131299081803 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.030702529621723294" />
+        <cylinder radius="0.008334" length="0.030968262598163605" />
       </geometry>
     </collision>
     <inertial>
@@ -110,15 +110,15 @@
   </link>
   <link name="thumb_l3">
     <visual>
-      <origin xyz="0.009227285905950434 0.0 0.003241" rpy="0.0 1.2330164764689628 0.0" />
+      <origin xyz="0.00932637834315696 0.0 0.003241" rpy="0.0 1.236342421779056 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.019559845213104474" />
+        <cylinder radius="0.008334" length="0.019746940421210283" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.009227285905950434 0.0 0.003241" rpy="0.0 1.2330164764689628 0.0" />
+      <origin xyz="0.00932637834315696 0.0 0.003241" rpy="0.0 1.236342421779056 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.019559845213104474" />
+        <cylinder radius="0.008334" length="0.019746940421210283" />
       </geometry>
     </collision>
     <inertial>
@@ -134,15 +134,15 @@
   </link>
   <link name="index_l1">
     <visual>
-      <origin xyz="0.018908056206937272 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.019096810739492046 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.037816112413874545" />
+        <cylinder radius="0.008334" length="0.03819362147898409" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.018908056206937272 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.019096810739492046 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.037816112413874545" />
+        <cylinder radius="0.008334" length="0.03819362147898409" />
       </geometry>
     </collision>
     <inertial>
@@ -152,15 +152,15 @@
   </link>
   <link name="index_l2">
     <visual>
-      <origin xyz="0.013560116668754322 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.01328629631145076 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.027120233337508643" />
+        <cylinder radius="0.008334" length="0.02657259262290152" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.013560116668754322 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.01328629631145076 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.027120233337508643" />
+        <cylinder radius="0.008334" length="0.02657259262290152" />
       </geometry>
     </collision>
     <inertial>
@@ -170,15 +170,15 @@
   </link>
   <link name="index_l3">
     <visual>
-      <origin xyz="0.007885510024825246 0.0 0.003241" rpy="0.0 1.180837297165837 0.0" />
+      <origin xyz="0.007988438916347927 0.0 0.003241" rpy="0.0 1.1853761254729276 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01705114064825218" />
+        <cylinder radius="0.008334" length="0.01724172118092878" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.007885510024825246 0.0 0.003241" rpy="0.0 1.180837297165837 0.0" />
+      <origin xyz="0.007988438916347927 0.0 0.003241" rpy="0.0 1.1853761254729276 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01705114064825218" />
+        <cylinder radius="0.008334" length="0.01724172118092878" />
       </geometry>
     </collision>
     <inertial>
@@ -194,15 +194,15 @@
   </link>
   <link name="middle_l1">
     <visual>
-      <origin xyz="0.021004091310933195 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.020434744966977024 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04200818262186639" />
+        <cylinder radius="0.008334" length="0.04086948993395405" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.021004091310933195 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.020434744966977024 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04200818262186639" />
+        <cylinder radius="0.008334" length="0.04086948993395405" />
       </geometry>
     </collision>
     <inertial>
@@ -212,15 +212,15 @@
   </link>
   <link name="middle_l2">
     <visual>
-      <origin xyz="0.015853197371146915 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.015853843853948002 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03170639474229383" />
+        <cylinder radius="0.008334" length="0.031707687707896004" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.015853197371146915 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.015853843853948002 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03170639474229383" />
+        <cylinder radius="0.008334" length="0.031707687707896004" />
       </geometry>
     </collision>
     <inertial>
@@ -230,15 +230,15 @@
   </link>
   <link name="middle_l3">
     <visual>
-      <origin xyz="0.008552767064519204 0.0 0.003241" rpy="0.0 1.2085744150566542 0.0" />
+      <origin xyz="0.008597296341358163 0.0 0.003241" rpy="0.0 1.2102917907553337 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01829250179280291" />
+        <cylinder radius="0.008334" length="0.018375808595120974" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.008552767064519204 0.0 0.003241" rpy="0.0 1.2085744150566542 0.0" />
+      <origin xyz="0.008597296341358163 0.0 0.003241" rpy="0.0 1.2102917907553337 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.01829250179280291" />
+        <cylinder radius="0.008334" length="0.018375808595120974" />
       </geometry>
     </collision>
     <inertial>
@@ -254,15 +254,15 @@
   </link>
   <link name="ring_l1">
     <visual>
-      <origin xyz="0.020486751213246196 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.020713494050949296 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04097350242649239" />
+        <cylinder radius="0.008334" length="0.04142698810189859" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.020486751213246196 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.020713494050949296 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04097350242649239" />
+        <cylinder radius="0.008334" length="0.04142698810189859" />
       </geometry>
     </collision>
     <inertial>
@@ -272,15 +272,15 @@
   </link>
   <link name="ring_l2">
     <visual>
-      <origin xyz="0.016658593008960557 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.016332433404792738 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.033317186017921115" />
+        <cylinder radius="0.008334" length="0.032664866809585476" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.016658593008960557 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.016332433404792738 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.033317186017921115" />
+        <cylinder radius="0.008334" length="0.032664866809585476" />
       </geometry>
     </collision>
     <inertial>
@@ -290,15 +290,15 @@
   </link>
   <link name="ring_l3">
     <visual>
-      <origin xyz="0.008111816310791744 0.0 0.003241" rpy="0.0 1.19068604220408 0.0" />
+      <origin xyz="0.008009317386447869 0.0 0.003241" rpy="0.0 1.1862845791614813 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.017470620465229843" />
+        <cylinder radius="0.008334" length="0.017280421985224333" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.008111816310791744 0.0 0.003241" rpy="0.0 1.19068604220408 0.0" />
+      <origin xyz="0.008009317386447869 0.0 0.003241" rpy="0.0 1.1862845791614813 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.017470620465229843" />
+        <cylinder radius="0.008334" length="0.017280421985224333" />
       </geometry>
     </collision>
     <inertial>
@@ -314,15 +314,15 @@
   </link>
   <link name="little_l1">
     <visual>
-      <origin xyz="0.016968140980254374 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.017351386893660017 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03393628196050875" />
+        <cylinder radius="0.008334" length="0.034702773787320035" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.016968140980254374 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.017351386893660017 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03393628196050875" />
+        <cylinder radius="0.008334" length="0.034702773787320035" />
       </geometry>
     </collision>
     <inertial>
@@ -350,15 +350,15 @@
   </link>
   <link name="little_l3">
     <visual>
-      <origin xyz="0.0080735625 0.0 0.003241" rpy="0.0 1.189054619860024 0.0" />
+      <origin xyz="0.008065848318302043 0.0 0.003241" rpy="0.0 1.1887240159241697 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.017399596827674627" />
+        <cylinder radius="0.008334" length="0.01738527999128641" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.0080735625 0.0 0.003241" rpy="0.0 1.189054619860024 0.0" />
+      <origin xyz="0.008065848318302043 0.0 0.003241" rpy="0.0 1.1887240159241697 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.017399596827674627" />
+        <cylinder radius="0.008334" length="0.01738527999128641" />
       </geometry>
     </collision>
     <inertial>
@@ -430,208 +430,208 @@
     <parent link="thumb_base" />
     <child link="thumb_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="-0.8193830590155713 0.02590987221033545 0.5726605286907149" />
-    <limit lower="-0.1294463765893357" upper="0.4834272651395277" effort="1.0" velocity="1.0" />
+    <axis xyz="-0.791894920984885 9.697915802451856e-17 0.6106573786652731" />
+    <limit lower="-0.16583206168798725" upper="0.4198760912906697" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="thumb_j1" type="revolute">
     <parent link="thumb_l0" />
     <child link="thumb_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9994515575916324 0.033114710140057325" />
-    <limit lower="-0.04692172152527744" upper="0.45985377007376244" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="0.8268841358056617" offset="0.060115433713969636" />
+    <axis xyz="0.0 0.9990477422679953 0.043630364073901744" />
+    <limit lower="-0.03134519737731893" upper="0.46288733930644077" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="0.8438204832394904" offset="0.10858729305283947" />
   </joint>
   <joint name="thumb_j2" type="revolute">
     <parent link="thumb_l1" />
     <child link="thumb_l2" />
-    <origin xyz="0.04612206814416133 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9987632715456257 0.049718481588628204" />
-    <limit lower="-0.02067588104808172" upper="0.498527641755113" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="0.8471624286836136" offset="0.08898622572763357" />
+    <origin xyz="0.04548234914862638 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9986612723086218 0.05172681307527811" />
+    <limit lower="-0.024906920471311426" upper="0.48898257398613915" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="0.8773814942544883" offset="0.12059106160779731" />
   </joint>
   <joint name="thumb_j3" type="revolute">
     <parent link="thumb_l2" />
     <child link="thumb_l3" />
-    <origin xyz="0.030702529621723294 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9983575519219939 0.05729047495285069" />
-    <limit lower="-0.007311795973545875" upper="0.5979115265300431" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="0.9875172976868554" offset="0.12051874003130993" />
+    <origin xyz="0.030968262598163605 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.999575913072419 0.029120336629922524" />
+    <limit lower="-0.024784607456820224" upper="0.6198266710573326" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="1.1005673648829029" offset="0.1577247476882269" />
   </joint>
   <joint name="index_j0" type="revolute">
     <parent link="index_base" />
     <child link="index_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.05444120143353149" upper="0.1926584921918567" effort="1.0" velocity="1.0" />
+    <limit lower="-0.06134004906192458" upper="0.19810450258998197" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="index_j1" type="revolute">
     <parent link="index_l0" />
     <child link="index_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9920609295732072 -0.12575814889836748" />
-    <limit lower="0.04076809429157085" upper="1.2592225362908653" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="4.931023685713322" offset="0.3092189480390047" />
+    <axis xyz="0.0 0.9927344633776084 -0.12032574629883688" />
+    <limit lower="0.050050517794188336" upper="1.2488443365536228" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.620616664048667" offset="0.3334793706632798" />
   </joint>
   <joint name="index_j2" type="revolute">
     <parent link="index_l1" />
     <child link="index_l2" />
-    <origin xyz="0.037816112413874545 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9990021070381676 -0.04466307348695914" />
-    <limit lower="-0.014444451875429662" upper="1.1603193734414161" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="4.754209963116462" offset="0.24438045038389591" />
+    <origin xyz="0.03819362147898409 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9988738371896179 -0.04744530933705524" />
+    <limit lower="-0.00922941834432818" upper="1.1469735699585275" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.456455072735999" offset="0.26412975445956066" />
   </joint>
   <joint name="index_j3" type="revolute">
     <parent link="index_l2" />
     <child link="index_l3" />
-    <origin xyz="0.027120233337508643 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9838882605748182 0.17878448115834542" />
-    <limit lower="-0.05498224064466228" upper="1.0856841085798294" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="4.6162191967497215" offset="0.19633027850692425" />
+    <origin xyz="0.02657259262290152 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9824528228421154 0.18651126209845584" />
+    <limit lower="-0.050473414614302624" upper="1.0699172365695637" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.318420425675696" offset="0.21441870616666178" />
   </joint>
   <joint name="middle_j0" type="revolute">
     <parent link="middle_base" />
     <child link="middle_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.09955378111037612" upper="0.10743867599322439" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="0.837688036219941" offset="-0.053949037992066885" />
+    <limit lower="-0.10128755635425674" upper="0.10650659482650282" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="0.800919309570063" offset="-0.05215912661058632" />
   </joint>
   <joint name="middle_j1" type="revolute">
     <parent link="middle_l0" />
     <child link="middle_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9977266960804835 -0.06739020647188035" />
-    <limit lower="-0.0005963157924907694" upper="1.4392770099763579" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="5.8270947431919815" offset="0.31663772289389636" />
+    <axis xyz="0.0 0.9984811104504463 -0.05509511841936385" />
+    <limit lower="0.0028025597515566256" upper="1.4208412591636097" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.465671529362535" offset="0.33806711951901885" />
   </joint>
   <joint name="middle_j2" type="revolute">
     <parent link="middle_l1" />
     <child link="middle_l2" />
-    <origin xyz="0.04200818262186639 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9994317774732232 0.03370641150751329" />
-    <limit lower="-0.0949793757788328" upper="1.281947910439528" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="5.572355295210649" offset="0.20838634130693595" />
+    <origin xyz="0.04086948993395405 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9995410356408676 0.030293861919238895" />
+    <limit lower="-0.08551342559784142" upper="1.2736945839608194" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.238915216775462" offset="0.23584189083042867" />
   </joint>
   <joint name="middle_j3" type="revolute">
     <parent link="middle_l2" />
     <child link="middle_l3" />
-    <origin xyz="0.03170639474229383 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9999519348337667 0.009804489900378627" />
-    <limit lower="-0.1734057095508949" upper="1.1076792968077955" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="5.18448642150427" offset="0.10884396005162794" />
+    <origin xyz="0.031707687707896004 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9999365779194074 0.011262332743480954" />
+    <limit lower="-0.16758140400286864" upper="1.1013796584515665" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.891068455185692" offset="0.13243697500345336" />
   </joint>
   <joint name="ring_j0" type="revolute">
     <parent link="ring_base" />
     <child link="ring_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.10497309568030218" upper="0.15868282978911263" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="1.0670022354180917" offset="-0.04688421205187746" />
+    <limit lower="-0.11276396139434763" upper="0.15681614312399594" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="1.0390663546484327" offset="-0.049027580221617656" />
   </joint>
   <joint name="ring_j1" type="revolute">
     <parent link="ring_l0" />
     <child link="ring_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9978931963429509 -0.06487810641848968" />
-    <limit lower="0.12488407886155439" upper="1.5483497422254837" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="5.760693760802282" offset="0.4385031682902795" />
+    <axis xyz="0.0 0.9970283789294501 -0.07703513230541607" />
+    <limit lower="0.14562230614251911" upper="1.5655598835339657" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="5.472990542104576" offset="0.481335814510663" />
   </joint>
   <joint name="ring_j2" type="revolute">
     <parent link="ring_l1" />
     <child link="ring_l2" />
-    <origin xyz="0.04097350242649239 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9991744717923616 0.04062480668821871" />
-    <limit lower="0.00359197538471941" upper="1.2676821809216159" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="5.115709319548173" offset="0.28209733692563577" />
+    <origin xyz="0.04142698810189859 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9991539642163402 0.04112609622578469" />
+    <limit lower="0.01274488345703644" upper="1.2834377769044942" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.897743604006494" offset="0.3131727164195221" />
   </joint>
   <joint name="ring_j3" type="revolute">
     <parent link="ring_l2" />
     <child link="ring_l3" />
-    <origin xyz="0.033317186017921115 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9978349252962117 0.06576824354583202" />
-    <limit lower="-0.10591693708332803" upper="1.1145623335440507" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="4.939218065068376" offset="0.16298002852119706" />
+    <origin xyz="0.032664866809585476 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9955794585998748 0.09392306220508399" />
+    <limit lower="-0.0883856263325337" upper="1.1014021539417462" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.585903896222894" offset="0.1929139436550497" />
   </joint>
   <joint name="little_j0" type="revolute">
     <parent link="little_base" />
     <child link="little_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.14268999761610807" upper="0.12726262206644112" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="1.0924846393852954" offset="-0.0832138213002942" />
+    <limit lower="-0.14215908416611012" upper="0.13388717178268" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="1.063989411961743" offset="-0.07689392143500852" />
   </joint>
   <joint name="little_j1" type="revolute">
     <parent link="little_l0" />
     <child link="little_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9953797098966983 -0.09601683772112458" />
-    <limit lower="0.16058334898569945" upper="1.7261274285892603" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="6.335677946962495" offset="0.5055052683142679" />
+    <axis xyz="0.0 0.9959831776922383 -0.08954054810012832" />
+    <limit lower="0.17453292519943295" upper="1.7555287550989718" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="6.093771558636316" offset="0.5483251715783451" />
   </joint>
   <joint name="little_j2" type="revolute">
     <parent link="little_l1" />
     <child link="little_l2" />
-    <origin xyz="0.03393628196050875 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9989370752679797 0.046094681418301565" />
-    <limit lower="0.01991640949221131" upper="1.3478239351746508" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="5.373974796163017" offset="0.3124820538688434" />
+    <origin xyz="0.034702773787320035 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9981795615319093 0.06031221219591683" />
+    <limit lower="0.021410076235028642" upper="1.3146123966568" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.984503672125073" offset="0.3271597760325239" />
   </joint>
   <joint name="little_j3" type="revolute">
     <parent link="little_l2" />
     <child link="little_l3" />
     <origin xyz="0.027085499999999995 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9964496635979065 0.08419066406448528" />
-    <limit lower="-0.03982653731047644" upper="1.2418822952889508" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="5.187011014843843" offset="0.2425605741865838" />
+    <axis xyz="0.0 0.9955011820174834 0.09474912454367791" />
+    <limit lower="-0.04871570121611655" upper="1.2069574318609726" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.839851617935727" offset="0.248161034480496" />
   </joint>
   <joint name="thumb_base" type="fixed">
     <parent link="palm" />
     <child link="thumb_base" />
-    <origin xyz="-0.03299923259281881 0.01798995357181531 -0.03077463796019957" rpy="-1.1037402952357498 0.25476079488728 0.4899177139694342" />
+    <origin xyz="-0.032639839628190434 0.01749232624599856 -0.03031425411521045" rpy="-1.154273328550198 0.27049272574938266 0.4996981172590197" />
   </joint>
   <joint name="index_base" type="fixed">
     <parent link="palm" />
     <child link="index_base" />
-    <origin xyz="0.033798999999999996 0.0203561 -0.011111999999999999" rpy="0.0 0.0 0.17512402580903402" />
+    <origin xyz="0.033798999999999996 0.0203561 -0.011111999999999999" rpy="0.0 0.0 0.17052479409693627" />
   </joint>
   <joint name="middle_base" type="fixed">
     <parent link="palm" />
     <child link="middle_base" />
-    <origin xyz="0.03361379999999999 0.0 -0.011111999999999999" rpy="0.0 0.0 0.049986095810349546" />
+    <origin xyz="0.03361379999999999 0.0 -0.011111999999999999" rpy="0.0 0.0 0.04883024562973104" />
   </joint>
   <joint name="ring_base" type="fixed">
     <parent link="palm" />
     <child link="ring_base" />
-    <origin xyz="0.02676139999999999 -0.0167066 -0.011111999999999999" rpy="0.0 0.0 -0.0315662811280085" />
+    <origin xyz="0.02676139999999999 -0.0167066 -0.011111999999999999" rpy="0.0 0.0 -0.03676019155219274" />
   </joint>
   <joint name="little_base" type="fixed">
     <parent link="palm" />
     <child link="little_base" />
-    <origin xyz="0.019168199999999993 -0.0326022 -0.011111999999999999" rpy="0.0 0.0 -0.1868778250064521" />
+    <origin xyz="0.019168199999999993 -0.0326022 -0.011111999999999999" rpy="0.0 0.0 -0.1865238826900709" />
   </joint>
   <joint name="thumb_tip_joint" type="fixed">
     <parent link="thumb_l3" />
     <child link="thumb_tip" />
-    <origin xyz="0.01845457181190087 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.01865275668631392 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="index_tip_joint" type="fixed">
     <parent link="index_l3" />
     <child link="index_tip" />
-    <origin xyz="0.015771020049650492 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.015976877832695854 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="middle_tip_joint" type="fixed">
     <parent link="middle_l3" />
     <child link="middle_tip" />
-    <origin xyz="0.017105534129038407 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.017194592682716326 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="ring_tip_joint" type="fixed">
     <parent link="ring_l3" />
     <child link="ring_tip" />
-    <origin xyz="0.016223632621583488 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.016018634772895737 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="little_tip_joint" type="fixed">
     <parent link="little_l3" />
     <child link="little_tip" />
-    <origin xyz="0.016147125 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.016131696636604086 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
 </robot>

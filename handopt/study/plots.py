@@ -62,12 +62,17 @@ def plot_pareto(studies: Sequence, out, references: Sequence[Mapping] = (), titl
             # the front's line follows the AI the study maximises (paper or faithful)
             ax.step(fk, [t.user_attrs[key] for t in fr], where="post", color="C3", lw=1.5)
             ax.plot(fk, fa, "o", color="C3", ms=6, label="Pareto front (trial number)")
-            for x, y, t in zip(fk, fa, fr):
+            # a label runs right of its point: when the front's previous label sits at about the same
+            # height (a flat step), this one goes below its point so the two do not overlap
+            close = 0.05 * max(float(ai.max()) if len(ai) else 1.0, 1.0)
+            below = False
+            for i, (x, y, t) in enumerate(zip(fk, fa, fr)):
                 src = f" (refined #{t.user_attrs['refined_from']})" if "refined_from" in t.user_attrs else ""
                 ng = trial_grasps(study, t)
                 gr = "" if ng is None else f", {ng} grasps"
-                ax.annotate(f"#{t.number}{src}: {y:.1f}{gr}", (x, y), xytext=(5, 3), textcoords="offset points",
-                            fontsize=7, color="C3")
+                below = i > 0 and abs(y - fa[i - 1]) < close and not below
+                ax.annotate(f"#{t.number}{src}: {y:.1f}{gr}", (x, y), xytext=(5, -11 if below else 3),
+                            textcoords="offset points", fontsize=7, color="C3")
             faithful_marks(ax, fk, fr)
             # refined designs and the trials they came from
             for t in tr:
