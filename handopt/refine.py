@@ -378,6 +378,10 @@ def plot_soft_hard(df, rho, out, title: str = ""):
             ax.scatter(hard, df[f"soft_{pre}{t:g}"], s=14, label=f"temperature {t:g}: Spearman rho {r:.3f}")
         lim = max(hard.max(), max(df[f"soft_{pre}{t:g}"].max() for t in rr), 1e-3) * 1.05
         ax.plot([0, lim], [0, lim], "k:", lw=0.8)
+        if pre:   # the designs at (0, 0) lie on one marker: say how many
+            both = [int(((hard == 0) & (df[f"soft_{pre}{t:g}"] == 0)).sum()) for t in rr]
+            ax.text(0.03, 0.62, f"at (0, 0): {', '.join(map(str, both))} of {len(df)} designs\n"
+                    f"(temperature {', '.join(f'{t:g}' for t in rr)})", transform=ax.transAxes, fontsize=8)
         ax.set_xlabel(f"hard {what} [%]")
         ax.set_ylabel(f"soft {what} [%]")
         ax.set_title(title or f"{len(df)} random designs", fontsize=9)
