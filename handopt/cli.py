@@ -539,8 +539,9 @@ def cmd_refine(args):
     try:
         rows = refine_trials(study, cfg, _manifold(args), args.trials, add=not args.no_add, steps=args.steps,
                              lr=args.lr, temperature=args.temperature, soft_samples=args.soft_samples,
-                             check_every=args.check_every, kinds=kinds, gate_band=args.gate_band,
-                             **({"objective": args.objective} if args.objective else {}))
+                             check_every=args.check_every, kinds=kinds,
+                             **({"objective": args.objective} if args.objective else {}),
+                             **({"gate_band": args.gate_band} if args.gate_band is not None else {}))
     except RefineError as e:
         raise CLIError(str(e)) from None
     df = pd.DataFrame(rows)

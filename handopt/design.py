@@ -547,8 +547,7 @@ class DesignSpace:
         whole range of AI rather than over the mostly unhuman designs of a uniform draw."""
         s = float(rng.uniform())
         u = self.random_values(rng)
-        k = u.get("n_actuators")
-        t = self.template(k if k is not None else None)
+        t = self.template(u.get("n_actuators"))
         out = {}
         for p in self.sampled:
             if p.name == "n_actuators":

@@ -300,6 +300,13 @@ def plot(res: dict, out_dir) -> list[Path]:
     out = Path(out_dir)
     name = res["summary"]["study"]
     files = []
+
+    def save(fig, part: str) -> None:
+        fig.tight_layout()
+        files.append(out / f"{name}_{part}.png")
+        fig.savefig(files[-1], dpi=120)
+        plt.close(fig)
+
     imp = res["importance"]
     if not imp.empty:
         objs = list(dict.fromkeys(imp.objective))
@@ -312,11 +319,7 @@ def plot(res: dict, out_dir) -> list[Path]:
             _grouped_barh(ax, params, [(e, t[t.evaluator == e].set_index("param").reindex(params).importance)
                                        for e in evs])
             ax.set_title(f"{name}: importance for {o}", fontsize=9)
-        fig.tight_layout()
-        p = out / f"{name}_importance.png"
-        fig.savefig(p, dpi=120)
-        plt.close(fig)
-        files.append(p)
+        save(fig, "importance")
     sens = res["sensitivities"]
     if not sens.empty:
         top = (sens.assign(a=sens.d_soft_ai.abs()).groupby("param").a.mean().sort_values(ascending=False)
@@ -331,11 +334,7 @@ def plot(res: dict, out_dir) -> list[Path]:
         ax.axvline(0, color="k", lw=0.6)
         ax.set_xlabel("d soft AI / d parameter x its range [AI points]")
         ax.set_title(f"{name}: gradient sensitivities at the front designs", fontsize=9)
-        fig.tight_layout()
-        p = out / f"{name}_sensitivities.png"
-        fig.savefig(p, dpi=120)
-        plt.close(fig)
-        files.append(p)
+        save(fig, "sensitivities")
     sw = res["sweeps"]
     if not sw.empty:
         params = list(dict.fromkeys(sw.param))
@@ -354,9 +353,5 @@ def plot(res: dict, out_dir) -> list[Path]:
         axes[0][0].set_ylabel("AI [%]")
         axes[0][0].legend(fontsize=7)
         fig.suptitle(f"{name}: 1-D sweeps around trial {int(sw.trial.iloc[0])}", fontsize=9)
-        fig.tight_layout()
-        p = out / f"{name}_sweeps.png"
-        fig.savefig(p, dpi=120)
-        plt.close(fig)
-        files.append(p)
+        save(fig, "sweeps")
     return files

@@ -210,7 +210,7 @@ def normalised_samples(spec, sampling, seed: int, n: int | None) -> np.ndarray:
 def refine_values(space: DesignSpace, values: Mapping, manifold, sampling, seed: int, n_samples: int | None,
                   steps: int = 40, lr: float = 0.03, temperature: float = 0.25, soft_samples: int = 4000,
                   check_every: int = 5, kinds: Sequence[str] = ALL_KINDS, progress=None,
-                  objective: str = "ai", gate_band: float | None = None) -> RefineResult:
+                  objective: str = "ai", gate_band: float = REFINE_GATE_BAND) -> RefineResult:
     """Refine one design (see the module docstring); ``progress``: a callable(step) or None.
     ``objective``: ``ai`` (the paper's AI: climb the soft AI, keep the best hard AI) or
     ``ai_faithful`` (climb the soft faithful AI, keep the best hard faithful AI, so the design
@@ -225,7 +225,7 @@ def refine_values(space: DesignSpace, values: Mapping, manifold, sampling, seed:
             raise RefineError(f"{name}: expected an integer >= {lo}, got {v!r}")
     if not (isinstance(lr, (int, float)) and 0 < lr <= 0.5):
         raise RefineError(f"lr: expected 0 < lr <= 0.5 (a fraction of each parameter's range), got {lr!r}")
-    if gate_band is not None and not (isinstance(gate_band, (int, float)) and 0 < gate_band < 1):
+    if not (isinstance(gate_band, (int, float)) and 0 < gate_band < 1):
         raise RefineError(f"gate_band: expected 0 < band < 1 (a fraction of the faithful threshold), got {gate_band!r}")
     t0 = time.perf_counter()
     vals = space.complete(values)
@@ -243,7 +243,7 @@ def refine_values(space: DesignSpace, values: Mapping, manifold, sampling, seed:
     s_all = normalised_samples(spec0, sampling, seed, n_samples)
     s = s_all[:: max(1, len(s_all) // soft_samples)][:soft_samples]
     obj = SoftObjective(space, vals, wrt, manifold, s, temperature, faithful=objective == "ai_faithful",
-                        gate_band=REFINE_GATE_BAND if gate_band is None else gate_band)
+                        gate_band=gate_band)
     lo = np.array([space.by_name[n].low for n in wrt], float)
     hi = np.array([space.by_name[n].high for n in wrt], float)
     z = torch.tensor((np.array([vals[n] for n in wrt], float) - lo) / (hi - lo), dtype=torch.float64)
@@ -316,17 +316,18 @@ def soft_hard_table(space: DesignSpace, manifold, n_designs: int = 50, n_samples
     from .evaluate import poses_of
     from .sampling import sample_actuators
 
-    if population not in ("uniform", "template"):
+    draws = {"uniform": space.random_values, "template": space.random_values_near_template}
+    if population not in draws:
         raise RefineError(f"population: {population!r} not allowed; use 'uniform' or 'template'")
+    draw = draws[population]
     rng = np.random.default_rng(seed)
     rows, tries = [], 0
     while len(rows) < n_designs:
         tries += 1
         if tries > 50 * n_designs:
             raise RefineError(f"design space: fewer than {n_designs} valid designs in {tries} random draws")
-        vals = space.random_values(rng) if population == "uniform" else space.random_values_near_template(rng)
         try:
-            spec = space.build(vals).spec
+            spec = space.build(draw(rng)).spec
         except (DesignError, SpecError):
             continue
         u = sample_actuators(spec.actuation, spec.sampling, seed=seed + len(rows), n=n_samples)
@@ -457,6 +458,7 @@ def refine_trials(study, cfg, manifold, which="pareto", add: bool = True, progre
     parents = select_trials(study, which)
     steps = int(kw.get("steps", 40))
     kw.setdefault("objective", cfg.objectives[0])   # the study's AI: paper or faithful
+    kw.setdefault("gate_band", REFINE_GATE_BAND)
     bar = open_bar(progress, steps * len(parents), "refine", unit="step")
     rows = []
     try:
@@ -487,7 +489,7 @@ def refine_trials(study, cfg, manifold, which="pareto", add: bool = True, progre
                               "refine": json.dumps({"steps": r.steps, "params": r.params, "history": r.history,
                                                     "objective": kw["objective"],
                                                     "temperature": kw.get("temperature", 0.25),
-                                                    "gate_band": kw.get("gate_band") or REFINE_GATE_BAND,
+                                                    "gate_band": kw["gate_band"],
                                                     "soft_start": r.soft_start, "soft_end": r.soft_end})})
                 params = {k: r.values[k] for k in t.distributions}
                 ft = optuna.trial.create_trial(params=params, distributions=t.distributions,

@@ -277,5 +277,7 @@ def test_soft_and_hard_faithful_ai_rank_designs_alike(manifold):
                             temperatures=(0.1,), seed=5, population="template")
     assert (df.hard_faithful > 0).sum() >= 10 and df.hard_faithful.max() > 10      # a real spread
     assert df.attrs["rho_faithful"][0.1] >= 0.9, df.attrs
-    with pytest.raises(Exception, match="population"):
+    from handopt.refine import RefineError
+
+    with pytest.raises(RefineError, match="population"):
         soft_hard_table(load_config("studies/robot_hand.yaml").space(), manifold, n_designs=1, population="near")
