@@ -245,7 +245,7 @@ def test_example_configs_ship_with_the_package_and_load_by_name(tmp_path, monkey
     from handopt.study import example_configs, load_config
 
     ex = example_configs()
-    assert set(ex) == {"faithful_hand", "prosthesis", "robot_hand", "robot_hand_nsga2", "two_drives"}
+    assert set(ex) == {"capability_hand", "faithful_hand", "prosthesis", "robot_hand", "robot_hand_nsga2", "two_drives"}
     assert all(p.is_relative_to(PKG) for p in ex.values())
     monkeypatch.chdir(tmp_path)   # no studies/ here
     assert load_config("robot_hand").name == "robot_hand" == load_config("robot_hand.yaml").name
