@@ -118,36 +118,37 @@ def test_gallery_frames_hold(name, loaded):
     assert len(c["nail_cos"]) >= 4 and all(v < -0.3 for v in c["nail_cos"].values()), c
 
 
-LONG_PALM = {"shadow_hand_right", "shadow_hand_left", "schunk_svh_hand_right", "ability_hand_right"}
-
-
-@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.xfail(
-    strict=True, reason="robot palm longer than the human proportion: the middle finger is 0.46-0.49 of the hand "
-                        "length, the human's 0.52 (hand_length_rule), so the estimate is 10-16 % short"))
-    if n in LONG_PALM else n for n in NAMES])
+@pytest.mark.parametrize("name", NAMES)
 def test_gallery_hand_length_within_10_percent(name, loaded):
     e, h = loaded[name]
     assert h.hand_length == pytest.approx(G.documented_length(e, h), rel=0.10)
-    assert "human proportion" in h.length_rule
+    assert "wrist mount" in h.length_rule or "human proportion" in h.length_rule
 
 
-def test_shadow_svh_ability_estimates_and_rule_are_reported(loaded):
-    """The measured estimates (mm) and how far they are from the documented lengths."""
+def test_gallery_estimates_and_rules_are_reported(loaded):
+    """The measured estimates (mm) and the rule each took: Shadow from its wrist joint (the origin of
+    rh_palm lies on WRJ1; datasheet 199 mm), SVH and Ability from the mount link at the root of the
+    file, Allegro (rooted at its palm) from the human proportions."""
     got = {n: loaded[n][1].hand_length * 1000 for n in ("shadow_hand_right", "schunk_svh_hand_right",
                                                         "ability_hand_right", "allegro_hand_right")}
-    assert got == pytest.approx({"shadow_hand_right": 178.1, "schunk_svh_hand_right": 185.3,
-                                 "ability_hand_right": 149.3, "allegro_hand_right": 233.5}, abs=0.5)
+    assert got == pytest.approx({"shadow_hand_right": 191.4, "schunk_svh_hand_right": 206.5,
+                                 "ability_hand_right": 177.1, "allegro_hand_right": 233.5}, abs=0.5)
+    rules = {n: loaded[n][1].length_rule for n in got}
+    assert "link 'rh_palm'" in rules["shadow_hand_right"]
+    assert "wrist mount" in rules["schunk_svh_hand_right"] and "wrist mount" in rules["ability_hand_right"]
+    assert "human proportion" in rules["allegro_hand_right"] and "no wrist mount" in rules["allegro_hand_right"]
 
 
 def test_svh_mcp_is_the_proximal_joint_not_the_largest_range(loaded):
     """SVH's middle finger: proximal joint range 45.7 deg, the next 76.4 deg: the MCP is the proximal
-    one (the first flexion joint), so the hand length is ~185 mm, not the 89 mm of the range rule."""
+    one (the first flexion joint), so the proportion route gives ~185 mm, not the 89 mm of the range
+    rule (the length used is the mount's, 206.5 mm)."""
     from handopt.io import frames as fr
 
     _, h = loaded["schunk_svh_hand_right"]
     geo = fr.digit_geometry(h.model, None, h.actuation)
     assert geo[2].own[fr.mcp_index(geo[2])][0] == "right_hand_Middle_Finger_Proximal"
-    assert 0.17 < h.hand_length < 0.20
+    assert "middle MCP -> tip gives 185 mm" in h.length_rule
 
 
 def test_ability_frames_respect_the_coupling_offset(loaded):
@@ -422,8 +423,10 @@ def test_shadow_beats_michelangelo_beats_sensorhand(fm):
 
 
 @pytest.mark.parametrize("name", ["human", "michelangelo"] + [pytest.param(n, marks=pytest.mark.xfail(
-    strict=True, reason="short rigid fingers on a long palm: the finger route gives 139 mm (SensorHand) and "
-                        "160 mm (FRH-4, 250 mm) against the human proportion")) for n in ("sensorhand", "frh4")])
+    strict=True, reason="the reference URDFs are rooted at their palm, so they say nothing of the wrist, and these "
+                        "prostheses have short rigid fingers on a long palm: the proportion routes give 139 mm "
+                        "(SensorHand, 180 mm) and 160 mm (FRH-4, 250 mm); their hands/NAME.yaml carries the length"))
+    for n in ("sensorhand", "frh4")])
 def test_reference_hand_length_estimate_within_10_percent(name):
     import yaml
 

@@ -113,7 +113,9 @@ def variants(src: Path, tmp: Path):
     j = ET.SubElement(r, "joint", name="flange", type="fixed")
     ET.SubElement(j, "parent", link=prev)
     ET.SubElement(j, "child", link="palm")
-    ET.SubElement(j, "origin", xyz="0.01 0.02 0.1", rpy="0.5 -0.4 1.2")
+    # the flange at the palm link's origin: an arm whose last joint sits mid-palm is no wrist mount,
+    # so the length stays the proportion estimate (a flange behind the palm is a mount: test_hand_length_*)
+    ET.SubElement(j, "origin", xyz="0 0 0", rpy="0.5 -0.4 1.2")
     out["c_behind_arm"] = (_write(r, tmp / "c.urdf"), TIPS)
     r = ET.parse(src).getroot()
     for j in r.iter("joint"):
@@ -142,6 +144,49 @@ def test_score_is_invariant_to_how_the_file_is_written(hand, fm, tmp_path):
         assert h.n_actuators == ref.n_actuators, name
         assert h.hand_length == pytest.approx(ref.hand_length, rel=1e-6), name
         assert _ai(h, fm) == pytest.approx(ai0, rel=0.02), name
+
+
+def _mounted(src, tmp, xyz, rpy=(0.0, 0.0, 0.0), movable=False, name="m.urdf"):
+    """``src`` with a new root link ``mount`` and the palm on it: the palm link's pose in the mount
+    frame is (xyz, rpy); ``movable``: a revolute wrist joint instead of a fixed flange."""
+    r = ET.parse(src).getroot()
+    ET.SubElement(r, "link", name="mount")
+    j = ET.SubElement(r, "joint", name="wrist", type="revolute" if movable else "fixed")
+    ET.SubElement(j, "parent", link="mount")
+    ET.SubElement(j, "child", link="palm")
+    ET.SubElement(j, "origin", xyz=" ".join(map(repr, xyz)), rpy=" ".join(map(repr, rpy)))
+    if movable:
+        ET.SubElement(j, "axis", xyz="0 1 0")
+        ET.SubElement(j, "limit", lower="-1", upper="1", effort="1", velocity="1")
+    return _write(r, tmp / name)
+
+
+def test_hand_length_from_a_wrist_mount(tmp_path):
+    """A file that says where the hand is mounted gives the mount -> middle tip distance: the
+    Michelangelo URDF (rooted at its palm: the proportion estimate, 164 mm) with a mount link at the
+    wrist crease of a 180 mm hand in the human convention, and the same with the mount frame turned;
+    a mount far behind (an arm's base) or at the knuckles is no wrist, and the proportion estimate
+    stays; a revolute wrist joint into the palm link sits at the palm link's origin (mid-palm here):
+    no wrist either (a palm link whose origin is on its wrist axis, as Shadow's: test_gallery)."""
+    from handopt.human.model import wrist_point
+    from handopt.io import frames as fr
+
+    src = HANDS / "michelangelo.urdf"
+    ref = import_hand(src, TIPS)
+    assert ref.hand_length == pytest.approx(0.1640, abs=5e-4) and "no wrist mount" in ref.length_rule
+    w = wrist_point(0.18)
+    geo = fr.digit_geometry(ref.model, None, ref.actuation)
+    want = float(np.linalg.norm(geo[2].tip - w))        # 166.6 mm, the nail point of a straight finger
+    R = Rotation.from_euler("xyz", (0.4, -0.3, 1.1)).as_matrix()
+    for kw in ({}, {"rpy": (0.4, -0.3, 1.1), "xyz_frame": R}):
+        Rm = kw.pop("xyz_frame", np.eye(3))
+        h = import_hand(_mounted(src, tmp_path, tuple(float(v) for v in Rm @ -w), **kw), TIPS)
+        assert h.hand_length == pytest.approx(want, rel=1e-6), kw
+        assert "wrist mount (origin of link 'mount')" in h.length_rule
+        assert np.allclose(h.model.palm_offset.numpy()[:3, :3], ref.model.palm_offset.numpy()[:3, :3], atol=1e-6)
+    for xyz, mv in (((0.25 + 0.0476, 0.0, 0.0108), False), ((-0.09, 0.0, 0.0), False), (tuple(float(v) for v in -w), True)):
+        h = import_hand(_mounted(src, tmp_path, xyz, movable=mv, name="far.urdf"), TIPS)
+        assert h.hand_length == pytest.approx(ref.hand_length, rel=1e-9) and "no wrist mount" in h.length_rule
 
 
 def test_the_human_urdf_gets_the_human_model_frames_and_score(fm):

@@ -40,9 +40,15 @@ hand, other link names, a joint axis negated with its limits mirrored, a couplin
 * palm: x = the middle finger's distal direction from its MCP (to the next parallel joint's
   foot, else to the tip), z = opposite to the mean flexion direction of the four fingers,
   y = z x x;
-* hand length (:func:`hand_length_rule`): the middle finger's MCP-foot -> tip distance and the
-  thumb-base -> middle-tip distance, each over its human-model proportion; the larger of the two
-  (a short robot finger on a long palm is measured by the palm route); palm origin placed from the
+* hand length (:func:`hand_length_rule`): where the file says where the hand is mounted, the
+  mount point -> middle tip distance (the definition of hand length: wrist to middle fingertip);
+  the mount is the first origin, going up from the palm link through its fixed ancestors to the
+  first movable joint (a wrist joint: its child's origin lies on the wrist axis), taken only when it lies
+  behind the middle finger as a wrist does (:data:`MOUNT_FINGER_SHARE`, :data:`MOUNT_ALIGN_DEG`).
+  Otherwise (no such point: a file rooted at the palm, or at a far-away arm base) the middle
+  finger's MCP-foot -> tip distance and the thumb-base -> middle-tip distance, each over its
+  human-model proportion; the larger of the two (a short robot finger on a long palm is measured by
+  the palm route); palm origin placed from the
   middle finger's MCP in the human model's proportions (dorsum over the middle of the third
   metacarpal, see :mod:`handopt.human.model`), so the human model's URDF gives back the model's
   own frame; ``palm_origin`` (palm-link coordinates) overrides it.
@@ -67,6 +73,14 @@ MIDDLE_MCP_X_PER_HL = _human.WRIST_X + _human.MCP["middle"][0]
 MIDDLE_MCP_Z_PER_HL = _human.BONE_PLANE_Z
 
 PARALLEL_DEG = 20.0
+# A mount point counts as the wrist when the middle finger (MCP foot -> tip) is this share of the
+# mount -> middle tip distance, and that line is within MOUNT_ALIGN_DEG of the finger's own line.
+# Estimated: the human model's share is 0.52 (MIDDLE_TIP_PER_HL); the robot hands measured (the
+# gallery, the reference prostheses) lie between 0.28 and 0.52; a palm link whose origin sits mid-palm
+# (the human model's own URDF: 0.74) or at the knuckles (about 1) is not a wrist, nor is an arm's
+# base 250 mm behind the hand (Shadow's world link: 0.21).
+MOUNT_FINGER_SHARE = (0.25, 0.60)
+MOUNT_ALIGN_DEG = 35.0
 STRAIGHT_DEG = 45.0
 MCP_PARALLEL_DEG = 30.0
 TIP_ON_AXIS = 1e-3  # m: a tip point this close to its last joint's axis has no distal direction
@@ -262,34 +276,81 @@ class PalmFrame:
     length_rule: str = ""
 
 
-def hand_length_rule(geo: list[DigitGeometry]) -> tuple[float, str]:
-    """(hand length in m, the rule used): the middle finger's MCP-foot -> tip distance over the
-    human model's :data:`MIDDLE_TIP_PER_HL`, and the thumb-base -> middle-tip distance over
-    :func:`thumb_route_per_hl`; the larger of the two is used (a short robot finger on a long palm
-    is measured by the thumb route, a thumb mounted far out by the finger route)."""
+def mount_points(model, q_open: torch.Tensor | None = None, actuation=None) -> list[tuple[str, np.ndarray]]:
+    """Candidate wrist mounts, nearest the palm first: (link name, origin in palm-link coordinates at the
+    open posture) of the palm link's ancestors up the fixed joints to the first movable one (a wrist
+    joint, whose child's origin lies on the wrist axis: that child is the last candidate, the palm
+    link itself when the wrist joint enters it).  A palm link at the root of the file is no
+    candidate: its origin is wherever the file's author put the palm frame, not a mount."""
+    if q_open is None:
+        q_open = open_posture(model, actuation)
+    F = _frames_at(model, q_open)
+    arr = model._arrays
+    names = model.chain.idx_to_frame
+    palm = f = int(model._palm_idx.reshape(-1)[0])
+    out = []
+    while f >= 0:
+        movable = int(arr.joint_type[f]) != 0   # this link moves against its parent: a wrist joint
+        if f != palm or (movable and arr.parent[f] >= 0):
+            out.append((str(names[f]), F[f][:3, 3].copy()))
+        if movable:
+            break
+        f = int(arr.parent[f])
+    return out
+
+
+def _mount(geo: list[DigitGeometry], mounts) -> tuple[str, float] | None:
+    """The wrist among ``mounts`` (nearest the palm first) by :data:`MOUNT_FINGER_SHARE` and
+    :data:`MOUNT_ALIGN_DEG`: (link, mount -> middle tip distance in m), or None."""
+    mid = geo[2]
+    finger = mid.tip - _base(mid)[1][2]
+    lf = float(np.linalg.norm(finger))
+    lo, hi = MOUNT_FINGER_SHARE
+    for name, p in mounts or ():
+        d = mid.tip - np.asarray(p, float)
+        L = float(np.linalg.norm(d))
+        if L < 1e-9 or not lo <= lf / L <= hi:
+            continue
+        if float(d @ finger) / (L * lf) >= math.cos(math.radians(MOUNT_ALIGN_DEG)):
+            return name, L
+    return None
+
+
+def hand_length_rule(geo: list[DigitGeometry], mounts=None) -> tuple[float, str]:
+    """(hand length in m, the rule used).  With ``mounts`` (:func:`mount_points`) and one of them a
+    wrist (:func:`_mount`): the mount -> middle tip distance at the open posture.  Otherwise the
+    middle finger's MCP-foot -> tip distance over the human model's :data:`MIDDLE_TIP_PER_HL`, and
+    the thumb-base -> middle-tip distance over :func:`thumb_route_per_hl`; the larger of the two is
+    used (a short robot finger on a long palm is measured by the thumb route, a thumb mounted far out
+    by the finger route)."""
     mid = geo[2]
     foot = _base(mid)[1][2]
     finger = float(np.linalg.norm(mid.tip - foot)) / MIDDLE_TIP_PER_HL
     thumb = None
     if geo[0].own:
         thumb = float(np.linalg.norm(mid.tip - geo[0].own[0][2])) / thumb_route_per_hl()
+    m = _mount(geo, mounts)
+    if m is not None:
+        return m[1], (f"wrist mount (origin of link {m[0]!r}) -> middle tip = {m[1] * 1000:.0f} mm; by the human "
+                      f"proportions middle MCP -> tip gives {finger * 1000:.0f} mm")
     if thumb is not None and thumb > finger:
         return thumb, (f"thumb base -> middle tip / {thumb_route_per_hl():.3f} (human proportion) = "
-                       f"{thumb * 1000:.0f} mm; middle MCP -> tip gives {finger * 1000:.0f} mm")
+                       f"{thumb * 1000:.0f} mm; middle MCP -> tip gives {finger * 1000:.0f} mm; no wrist mount in "
+                       "the file")
     other = f"; thumb base -> middle tip gives {thumb * 1000:.0f} mm" if thumb is not None else ""
     return finger, (f"middle MCP -> tip / {MIDDLE_TIP_PER_HL:.3f} (human proportion) = {finger * 1000:.0f} mm"
-                    f"{other}")
+                    f"{other}; no wrist mount in the file")
 
 
 def palm_frame(geo: list[DigitGeometry], palm_origin=None, mirror: bool | None = False,
-               hand_length: float | None = None) -> PalmFrame:
+               hand_length: float | None = None, mounts=None) -> PalmFrame:
     """The canonical palm frame (in palm-link coordinates) and the hand-length estimate.
 
     ``palm_origin`` (3 numbers, m, palm-link coordinates) replaces the derived origin.  ``mirror``:
     True describes a left hand as its mirror image (y = -(z x x): the frame and every tip frame
     reflected, so the poses are those of the right twin); None mirrors when the geometry is that
     of a left hand (with a warning); False never.  ``hand_length`` (m, given by the user) places
-    the origin instead of the estimate."""
+    the origin instead of the estimate; ``mounts``: :func:`mount_points` for the estimate."""
     warnings = []
     mid = geo[2]
     if not mid.own:
@@ -326,7 +387,7 @@ def palm_frame(geo: list[DigitGeometry], palm_origin=None, mirror: bool | None =
                         "index to the little finger): a left hand (give --mirror / mirror=True), or tips given in "
                         "the wrong order (thumb, index, middle, ring, little); the human model is a right hand")
     R = np.stack([x, y, z], 1)
-    hl, rule = hand_length_rule(geo)
+    hl, rule = hand_length_rule(geo, mounts)
     L = hand_length if hand_length else hl
     origin = foot - L * (MIDDLE_MCP_X_PER_HL * x + MIDDLE_MCP_Z_PER_HL * z)
     if palm_origin is not None:

@@ -280,7 +280,8 @@ def apply_frames(model, palm_frame="auto", tip_frame: str = "auto", tip_rotation
     warnings: list[str] = []
     hl_est = None
     try:
-        pf = fr.palm_frame(geo, origin, mirror if palm_mode == "auto" else False, hand_length)
+        pf = fr.palm_frame(geo, origin, mirror if palm_mode == "auto" else False, hand_length,
+                           fr.mount_points(model, q_open))
         hl_est = pf.hand_length
     except SpecError:
         if palm_mode == "auto":
@@ -553,9 +554,10 @@ def load_hand(path: str | Path, tips: Sequence[str], palm: str | None = None, ac
 
 def estimate_hand_length(model, actuation=None) -> float:
     """Hand length of a model (m) from its geometry at the open posture in the human model's
-    proportions (:func:`handopt.io.frames.hand_length_rule`)."""
+    proportions or from its wrist mount (:func:`handopt.io.frames.hand_length_rule`)."""
     try:
-        return fr.hand_length_rule(fr.digit_geometry(model, None, actuation))[0]
+        q0 = fr.open_posture(model, actuation)
+        return fr.hand_length_rule(fr.digit_geometry(model, q0, actuation), fr.mount_points(model, q0))[0]
     except SpecError:  # no middle finger joint: palm-to-middle-tip distance, 0.70 HL in the human model (estimated)
         T = model.tip_frames(torch.zeros(1, model.n_joints, dtype=model.dtype))
         return max(0.02, min(1.0, float(T[0, 2, :3, 3].norm()) / 0.70))
