@@ -677,6 +677,11 @@ def cmd_study_pareto(args):
 
         if sum([record_front_capability(s, fm) for s in studies]):
             studies = [load_study(n, _study_storage(args)) for n in args.names]
+    if getattr(args, "physics", False):  # grasps held by the front designs (seed 0), recorded with each study
+        from .study.results import record_front_held
+
+        if sum([record_front_held(s, fm) for s in studies]):
+            studies = [load_study(n, _study_storage(args)) for n in args.names]
     refs = [] if args.no_refs else reference_points(fm, n_samples=args.ref_samples, seed=args.ref_seed,
                                                     held=getattr(args, "physics", False))
     if args.capability:
@@ -822,8 +827,9 @@ def _add_study_parsers(sub):
                     help="capability AI of every front design (recorded with the study) and of the reference hands: "
                          "plot marks and CSV column")
     pa.add_argument("--physics", action="store_true",
-                    help="grasps held in physics (MuJoCo grasp test, up to a minute a hand) of the reference hands; "
-                         "front designs show theirs where recorded (objective or record_held)")
+                    help="grasps held in physics (MuJoCo grasp test, up to a minute a hand) of every front design "
+                         "(recorded with the study, unless recorded on the trial: objective or record_held) and of "
+                         "the reference hands")
     pa.add_argument("--manifold")
     pa.set_defaults(func=cmd_study_pareto)
     t = ssub.add_parser("table", help="the trials of studies as CSV")

@@ -218,7 +218,7 @@ def test_enqueued_templates_are_nsga2_parents(manifold):
 
 
 def test_front_records_compute_each_front_design_once_and_read_back(monkeypatch):
-    """record_front_grasps / record_front_capability: only the AI-vs-actuators front is scored, a
+    """record_front_grasps / record_front_capability / record_front_held: only the AI-vs-actuators front is scored, a
     design with its own recorded value is skipped, a second call scores nothing, and trial_grasps /
     trial_capability read the record back (the trial's own attribute first)."""
     import optuna
@@ -243,3 +243,12 @@ def test_front_records_compute_each_front_design_once_and_read_back(monkeypatch)
     assert [R.trial_grasps(study, t[n]) for n in (0, 1, 2, 3)] == [10, 7, None, 13]
     assert R.record_front_capability(study, None) == 3
     assert [R.trial_capability(study, t[n]) for n in (0, 1, 2, 3)] == [0.0, 0.5, None, 1.5]
+    monkeypatch.setattr(objectives, "held_scores", lambda spec, fm: {"grasps_held": 20 + spec, "grasps_held_ids": []})
+    study2 = optuna.create_study(directions=["maximize", "minimize"])
+    for number, (ai, k, own) in enumerate([(10.0, 1, 4), (30.0, 2, None), (20.0, 3, None), (40.0, 3, None)]):
+        attrs = {"ai": ai, "n_actuators": k, "spec": "{}"} | ({} if own is None else {"grasps_held": own})
+        study2.add_trial(optuna.trial.create_trial(values=[ai, k], user_attrs=attrs))
+    assert R.record_front_held(study2, None) == 2 and R.record_front_held(study2, None) == 0
+    t2 = {x.number: x for x in study2.get_trials()}
+    assert [R.trial_held(study2, t2[n]) for n in (0, 1, 2, 3)] == [4, 21, None, 23]
+    assert R.trials_table(study2)["grasps_held"].tolist()[:2] == [4, 21]

@@ -6,7 +6,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from .results import ai_key, completed, front_ai_actuators, trial_capability, trial_grasps
+from .results import ai_key, completed, front_ai_actuators, trial_capability, trial_grasps, trial_held
 
 def _merge_references(references: Sequence[Mapping]) -> list[dict]:
     """Reference hands at the same point (e.g. frh4 and frh4-random under one sampling) share a label."""
@@ -112,7 +112,7 @@ def plot_pareto(studies: Sequence, out, references: Sequence[Mapping] = (), titl
             for i, (x, y, t) in enumerate(zip(fk, fa, fr)):
                 src = f" (refined #{t.user_attrs['refined_from']})" if "refined_from" in t.user_attrs else ""
                 ng = trial_grasps(study, t)
-                gr = ("" if ng is None else f", {ng} grasps") + held_label(t.user_attrs.get("grasps_held"))
+                gr = ("" if ng is None else f", {ng} grasps") + held_label(trial_held(study, t))
                 below = i > 0 and abs(y - fa[i - 1]) < close and not below
                 ax.annotate(f"#{t.number}{src}: {y:.1f}{gr}", (x, y), xytext=(5, -11 if below else 3),
                             textcoords="offset points", fontsize=7, color="C3")

@@ -70,6 +70,7 @@ def trials_table(study):
         row.update(summary_columns(ua))  # ai_faithful, grasps_reached, recon_median
         row["grasps_reached"] = trial_grasps(study, t)
         row["ai_capability"] = trial_capability(study, t)
+        row["grasps_held"] = trial_held(study, t)
         row.update({f"param_{k}": v for k, v in t.params.items()})
         rows.append(row)
     return pd.DataFrame(rows)
@@ -132,6 +133,7 @@ def front_summary(studies: Sequence, references: Sequence[Mapping] = (), manifol
             recorded = trial_grasps(study, t)
             r["grasps_reached"] = recorded
             r["ai_capability"] = trial_capability(study, t)
+            r["grasps_held"] = trial_held(study, t)
             if rescore:
                 need = grasps and recorded is None   # grasp reach does not depend on the sampling
                 sc, ex = spec_scores(trial_spec(t), manifold, seed=seed, n_samples=n_samples, grasps=need)
@@ -241,3 +243,22 @@ def trial_capability(study, trial) -> float | None:
     """Capability AI of a trial's design: recorded on the trial, or by :func:`record_front_capability`."""
     v = _recorded(study, trial, "ai_capability", "front_capability")
     return None if v is None else float(v)
+
+
+# -- grasps held in physics on fronts (handopt.physics.grasp) ----------------------------------
+def record_front_held(study, manifold, progress=None) -> int:
+    """Run the grasp test (seed 0, :data:`handopt.objectives.HELD_OPTIONS`; 15-70 s a design) on
+    every design on the study's AI-vs-actuators front that has no ``grasps_held`` recorded and
+    store it with the study (user attribute ``front_held``: trial number -> ``grasps_held``,
+    ``grasps_held_ids``; read back by :func:`trial_held`), as :func:`record_front_grasps` does for
+    grasps reached.  Returns how many trials were tested."""
+    from ..objectives import held_scores
+
+    return _record_front(study, manifold, "front_held", trial_held, held_scores, progress)
+
+
+def trial_held(study, trial) -> int | None:
+    """Grasps held in physics by a trial's design: recorded on the trial (objective or
+    ``record_held``), or by :func:`record_front_held`."""
+    v = _recorded(study, trial, "grasps_held", "front_held")
+    return None if v is None else int(v)
