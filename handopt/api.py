@@ -68,6 +68,7 @@ class HandScore:
     hand_length_rule: str = ""   # how hand_length_estimate was made (imported files)
     ai_capability: float | None = None   # score(..., capability=True): handopt.capability
     capability: Any = None
+    grasp_test: Any = None               # score(..., physics=True): handopt.physics.grasp.GraspTestResult
 
     def as_dict(self) -> dict:
         """A JSON-serialisable summary (no latent points; lengths also in mm)."""
@@ -99,7 +100,15 @@ class HandScore:
         if self.capability is not None:   # capability AI (handopt.capability)
             d["ai_capability"] = float(self.ai_capability)
             d["capability"] = self.capability.as_dict()
+        if self.grasp_test is not None:   # grasps held in physics (handopt.physics.grasp)
+            d["grasps_held"] = int(self.grasp_test.n_held)
+            d["grasp_test"] = self.grasp_test.as_dict()
         return d
+
+    @property
+    def grasps_held(self) -> int | None:
+        """Grasps held in the physics grasp test (``score(..., physics=True)``), else None."""
+        return None if self.grasp_test is None else int(self.grasp_test.n_held)
 
 
 def load_manifold(path=None):
@@ -252,7 +261,7 @@ ONE_CELL_FRACTION = 0.9  # warn when this share of the poses falls into a single
 def score(hand, *, tips: Sequence[str] | None = None, palm: str | None = None, actuation=None,
           hand_length: float | None = None, samples: int | None = None, seed: int = 0, manifold=None,
           sweep_length: Sequence[float] | None = None, progress=None, grasps: bool = False,
-          capability: bool = False, **frame_options) -> HandScore:
+          capability: bool = False, physics: bool = False, **frame_options) -> HandScore:
     """The Anthropomorphism Index of one hand.
 
     ``hand``: a reference name (``handopt.hands.REFERENCE_HANDS``), a ``hands/*.yaml`` path, a
@@ -270,7 +279,10 @@ def score(hand, *, tips: Sequence[str] | None = None, palm: str | None = None, a
     is within the human trial-to-trial distance); ``capability``: also the capability AI
     (:func:`handopt.capability.capability`, 1-4 s on 2 cores: the paper's AI of the human test
     poses the hand reproduces; its search draws its own uniform samples over the actuator
-    ranges, so ``samples`` and the hand's sampling scheme do not change it).  ``result.warnings`` says
+    ranges, so ``samples`` and the hand's sampling scheme do not change it); ``physics``: also the
+    grasp test in MuJoCo (:func:`grasp_test` with ``seed``; 4-70 s: ``result.grasps_held``,
+    ``result.grasp_test``; needs the ``mujoco`` package; a mirrored left hand is not simulated and
+    gets a warning instead).  ``result.warnings`` says
     when the number looks like
     a frame problem (nearly every pose in one latent cell) or the import found something odd.
     """
@@ -299,6 +311,17 @@ def score(hand, *, tips: Sequence[str] | None = None, palm: str | None = None, a
         from .capability import capability as _capability
 
         cap = _capability(model, act, hl, fm, name=name)
+    held = None
+    if physics:
+        from .physics.grasp import grasp_test as _grasp_test
+
+        try:
+            held = _grasp_test(hand, tips=tips, palm=palm, actuation=actuation, hand_length=hl, seed=seed,
+                               manifold=fm, **frame_options)
+        except SpecError as e:   # a left hand scored as its mirror image cannot be simulated so
+            if "(mirrored" not in str(((h.frames or {}).get("palm") or {}).get("mode", "")):
+                raise
+            h.warnings.append(f"physics: {e}")
     frames = h.frames if h.frames is not None else {
         "palm": model.palm, "tips": list(model.tip_links), "tip_offsets": model.tip_offsets[:, :3, 3].tolist()}
     warnings = list(h.warnings)
@@ -315,7 +338,7 @@ def score(hand, *, tips: Sequence[str] | None = None, palm: str | None = None, a
                      ai_faithful=s.ai_faithful, recon_median=s.recon_median, grasp_reach=reach,
                      hand_length_estimate=h.hand_length_estimate, warnings=warnings,
                      actuators=list(getattr(act, "names", ()) or ()), hand_length_rule=h.length_rule,
-                     ai_capability=None if cap is None else cap.ai_capability, capability=cap)
+                     ai_capability=None if cap is None else cap.ai_capability, capability=cap, grasp_test=held)
 
 
 def run_study(config, n_trials: int | None = None, *, storage=None, study_name: str | None = None,

@@ -334,6 +334,8 @@ def cmd_score(args):
         raise CLIError(f"score --grasps: {name!r} is no hand; give a reference hand or a URDF/MJCF file")
     if args.capability and name in ("human-test", "human-train", "random"):
         raise CLIError(f"score --capability: {name!r} is no hand; give a reference hand or a URDF/MJCF file")
+    if args.physics and name in ("human-test", "human-train", "random"):
+        raise CLIError(f"score --physics: {name!r} is no hand; give a reference hand or a URDF/MJCF file")
     fm = _manifold(args)
     if name in ("human-test", "human-train"):
         res = score_human(fm, name.split("-")[1])
@@ -352,7 +354,7 @@ def cmd_score(args):
         r = score(name, tips=tips_si(args.tip), palm=args.palm, actuation=args.actuation, hand_length=hl,
                   samples=args.samples, seed=args.seed, manifold=fm, sweep_length=sweep, progress=_progress,
                   grasps=bool(args.grasps or args.grasps_plot), capability=bool(args.capability),
-                  **_frame_options(args))
+                  physics=bool(args.physics), **_frame_options(args))
         res = r.as_dict()
         if r.grasp_reach is not None and args.grasps_plot:
             from .reach import plot_reach
@@ -373,6 +375,11 @@ def cmd_score(args):
             from .reach import format_table
 
             print(format_table(r.grasp_reach))
+        if "grasp_test" in res:
+            t = res["grasp_test"]
+            cls = ", ".join(f"{k} {v['held']}/{v['of']}" for k, v in sorted(t["by_class"].items()))
+            print(f"grasps held in physics: {t['grasps_held']} of {t['n_grasps']} ({cls}; {t['grasps_marginal']} "
+                  f"marginal), seed {t['seed']} (the table: handopt grasp-test)")
     _warn(res.get("warnings", ()))
 
 
@@ -583,7 +590,7 @@ def cmd_reproduce(args):
     from .reproduce import reproduce
 
     fm = _manifold(args)
-    table = reproduce(fm, Path(args.results), progress=_progress)
+    table = reproduce(fm, Path(args.results), progress=_progress, physics=args.physics)
     if args.json:
         print(table.to_json(orient="records"))
     else:
@@ -1279,12 +1286,16 @@ def build_parser() -> argparse.ArgumentParser:
     sc.add_argument("--grasps-plot", metavar="PNG", help="with --grasps: the per-grasp figure (implies --grasps)")
     sc.add_argument("--capability", action="store_true",
                     help="capability AI: the AI of the human test poses the hand reproduces (a few seconds)")
+    sc.add_argument("--physics", action="store_true",
+                    help="grasps held: the MuJoCo grasp test of handopt grasp-test, seed --seed (4-70 s)")
     sc.add_argument("--manifold")
     sc.set_defaults(func=cmd_score)
 
     r = sub.add_parser("reproduce", help="the paper's results table and projection figures")
     r.add_argument("--json", action="store_true")
     r.add_argument("--results", default="results")
+    r.add_argument("--physics", action="store_true",
+                   help="also grasps held: the MuJoCo grasp test (seed 0) of every row that is a hand (about a minute)")
     r.add_argument("--manifold")
     r.set_defaults(func=cmd_reproduce)
     cp = sub.add_parser("capability", help="capability AI against drives for a set of hands (figure + CSV)")

@@ -65,6 +65,19 @@ RANDOM_CAPABILITY_HANDS = 5   # the random row's capability AI: the first 5 of t
 #                               on 2 cores; the paper AI of that row averages all 20)
 
 
+def held_of(fm, name: str, rows=()) -> float:
+    """Grasps held in physics (:func:`handopt.physics.grasp.grasp_test`, seed 0) of a row of the
+    table: NaN for the random hands and the human test set; ``frh4-random`` is FRH-4 (the same hand
+    sampled otherwise), taken from ``rows``."""
+    if name in ("random", "human-test"):
+        return float("nan")
+    if name == "frh4-random":
+        return next(r["grasps_held"] for r in rows if r["hand"] == "frh4")
+    from .physics.grasp import grasp_test
+
+    return float(grasp_test(name, manifold=fm, seed=0).n_held)
+
+
 def capability_of(fm, name: str, hand_length: float | None = None) -> float:
     """Capability AI (:mod:`handopt.capability`) of a row of the table: a reference hand at the
     table's hand length; ``random``: the mean over the first :data:`RANDOM_CAPABILITY_HANDS`
@@ -89,7 +102,11 @@ def capability_of(fm, name: str, hand_length: float | None = None) -> float:
     return capability_spec(spec, fm).ai_capability
 
 
-def reproduce(fm, results: Path = Path("results"), progress=None) -> pd.DataFrame:
+def reproduce(fm, results: Path = Path("results"), progress=None, physics: bool = False) -> pd.DataFrame:
+    """The paper's table (``results/paper_table.csv``) and projection figures; ``physics``: also a
+    ``grasps_held`` column, the MuJoCo grasp test (seed 0) of every row that is a hand, at the
+    hand's own length (FRH-4's encoding length is the paper's scoring device, not its size; the
+    random row and the human test set are no hand: empty)."""
     from .evaluate import score_spec, sweep_hand_length
     from .hands import get_hand
     from .plots import plot_projection
@@ -137,8 +154,11 @@ def reproduce(fm, results: Path = Path("results"), progress=None) -> pd.DataFram
             cap = next(r["ai_capability"] for r in rows if r["hand"] == "frh4")
         else:
             cap = capability_of(fm, name, hl if name.startswith("frh4") else None)
-        rows.append({"hand": name, "ai": ai, "ai_sd": sd, "paper_ai": PAPER_AI[name], "n_samples": n,
-                     "hand_length_mm": hl * 1000, "ai_capability": cap})
+        row = {"hand": name, "ai": ai, "ai_sd": sd, "paper_ai": PAPER_AI[name], "n_samples": n,
+               "hand_length_mm": hl * 1000, "ai_capability": cap}
+        if physics:
+            row["grasps_held"] = held_of(fm, name, rows)
+        rows.append(row)
         if bar is not None:
             bar.update(1)
     if bar is not None:

@@ -169,7 +169,12 @@ def test_perturbations_are_the_unperturbed_pose_and_antithetic_pairs():
     np.testing.assert_array_equal(P[0], 0.0)
     np.testing.assert_array_equal(P[1], -P[2])
     np.testing.assert_array_equal(P[3], -P[4])
-    assert np.abs(P[1] - P[3]).min() > 0           # two draws
+    assert np.abs(P[1] - P[3]).min() > 0           # two draws ...
+    assert abs(float(P[1] @ P[3])) < 1e-9           # ... along orthogonal directions, each of length sqrt(6)
+    np.testing.assert_allclose(np.linalg.norm(P[1::2], axis=1), np.sqrt(6.0))
+    P13 = perturbations(3, 11, 13)                   # six pairs: an orthogonal basis of the 6-D space
+    np.testing.assert_allclose(P13[1::2] @ P13[1::2].T, 6.0 * np.eye(6), atol=1e-9)
+    assert abs(float(perturbations(3, 11, 15)[13] @ P13[1])) > 1e-6   # a seventh pair: a fresh rotation
     np.testing.assert_array_equal(P, perturbations(3, 11, 5))           # deterministic
     assert not np.allclose(P[1:], perturbations(4, 11, 5)[1:])           # the seed changes them ...
     assert not np.allclose(P[1:], perturbations(3, 12, 5)[1:])           # ... and so does the grasp
@@ -369,3 +374,35 @@ def test_a_mirrored_left_hand_is_refused_by_the_grasp_test():
         load_for_physics(e["file"], list(e["tips"]))
     h, _ = load_for_physics(e["file"], list(e["tips"]), mirror=False)   # the file as it is: allowed
     assert "(mirrored" not in h.frames["palm"]["mode"]
+
+
+def test_score_with_physics_reports_the_grasp_test(capsys):
+    """score(..., physics=True) / score --physics: the grasp test's count beside the AIs, the same
+    table as grasp_test with the same seed; a non-hand is refused by name."""
+    from handopt.api import grasp_test, score
+    from handopt.cli import main
+
+    r = score("michelangelo", samples=2000, seed=1, physics=True)
+    ref = grasp_test("michelangelo", seed=1)
+    assert r.grasps_held == ref.n_held and r.as_dict()["grasps_held"] == ref.n_held
+    assert r.as_dict()["grasp_test"]["grasps"] == ref.as_dict()["grasps"]
+    assert score("michelangelo", samples=2000).grasps_held is None
+    main(["score", "michelangelo", "--samples", "2000", "--seed", "1", "--physics"])
+    assert f"grasps held in physics: {ref.n_held} of 33" in capsys.readouterr().out
+    assert main(["score", "random", "--physics"]) == 2
+    assert "score --physics: 'random' is no hand" in capsys.readouterr().err
+
+
+def test_reproduce_physics_column_rows():
+    """reproduce(physics=True)'s grasps_held per row: a hand's grasp test (seed 0); none for the
+    random hands and the human test set; frh4-random is FRH-4's."""
+    import math
+
+    from handopt.api import grasp_test
+    from handopt.manifold.frozen import load_default
+    from handopt.reproduce import held_of
+
+    fm = load_default()
+    assert math.isnan(held_of(fm, "random")) and math.isnan(held_of(fm, "human-test"))
+    assert held_of(fm, "frh4-random", [{"hand": "frh4", "grasps_held": 3.0}]) == 3.0
+    assert held_of(fm, "michelangelo") == grasp_test("michelangelo", seed=0).n_held

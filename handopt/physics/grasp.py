@@ -163,13 +163,21 @@ def perturbations(seed: int, grasp: int, repeats: int) -> np.ndarray:
     """The start-pose perturbations of one grasp's ``repeats`` runs, (repeats, 6): a shift (in
     units of ``PERTURB_MM`` at the human hand length) and a rotation vector (units of
     ``PERTURB_DEG``).  Run 0 is the unperturbed pose; the others come in antithetic pairs
-    ``+v, -v`` with ``v`` standard normal, drawn from ``seed`` and ``grasp``.  The shared
-    unperturbed run and the pairs (a grasp that slips on one side of the nominal pose is tried on
-    the other) make the verdict depend less on the seed than independent draws."""
+    ``+v, -v`` along orthogonal directions of the 6-D perturbation space (a random rotation drawn
+    from ``seed`` and ``grasp``; a fresh rotation for every 6 pairs), each of length sqrt(6) (the
+    root mean square length of a standard normal 6-vector).  The shared unperturbed run, the pairs
+    (a grasp that slips on one side of the nominal pose is tried on the other) and the orthogonal
+    directions (no two pairs probe the same side) make the verdict depend less on the seed than
+    independent normal draws (measured in the README)."""
+    from scipy.stats import special_ortho_group
+
     rng = np.random.default_rng([int(seed), int(grasp)])
     out = np.zeros((repeats, 6))
+    Q = None
     for k in range((repeats - 1) // 2):
-        v = rng.normal(0.0, 1.0, 6)
+        if k % 6 == 0:
+            Q = special_ortho_group.rvs(6, random_state=rng)
+        v = math.sqrt(6.0) * Q[:, k % 6]
         out[2 * k + 1], out[2 * k + 2] = v, -v
     return out
 
