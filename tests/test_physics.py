@@ -406,3 +406,42 @@ def test_reproduce_physics_column_rows():
     assert math.isnan(held_of(fm, "random")) and math.isnan(held_of(fm, "human-test"))
     assert held_of(fm, "frh4-random", [{"hand": "frh4", "grasps_held": 3.0}]) == 3.0
     assert held_of(fm, "michelangelo") == grasp_test("michelangelo", seed=0).n_held
+
+
+MJCF_CLASSES = """<mujoco><compiler angle="radian"/>
+  <default><geom contype="1" conaffinity="1"/>
+    <default class="finger"><geom type="capsule" size="0.008 0.02"/>
+      <default class="pad"><geom type="box" size="0.01 0.005 0.002" pos="0.01 0 0"/></default></default>
+    <default class="visual"><geom contype="0" conaffinity="0" type="sphere" size="0.03"/></default>
+  </default>
+  <worldbody><body name="palm"><geom type="box" size="0.04 0.03 0.01"/><geom class="visual"/>
+    <body name="f1" childclass="finger"><geom/><geom class="pad"/>
+      <body name="f2"><geom size="0.007 0.01" euler="0 1.5707963 0"/></body></body>
+  </body></worldbody></mujoco>"""
+
+
+def test_mjcf_geom_classes_are_resolved(tmp_path):
+    """Geoms that take their type, size and placement from <default> classes (a geom's class, a body's
+    childclass, nested classes, the unnamed default): MuJoCo's compiled model and the XML reader (for
+    files MuJoCo cannot compile) give the same shapes; visual-class geoms are left out."""
+    import xml.etree.ElementTree as ET
+
+    from handopt.physics.collision import _mjcf, _mjcf_compiled, file_collision
+
+    XML = MJCF_CLASSES
+    p = tmp_path / "c.xml"
+    p.write_text(XML)
+    assert _mjcf_compiled(p) is not None     # this file compiles: file_collision takes MuJoCo's reading
+    c = file_collision(p)
+    x = _mjcf(ET.fromstring(XML), "x")
+    for got in (c, x):
+        assert sorted(got.shapes) == ["f1", "f2", "palm"]
+        assert [s.type for s in got.shapes["palm"]] == ["box"]
+        assert [s.type for s in got.shapes["f1"]] == ["capsule", "box"]
+        assert got.shapes["f1"][0].size == pytest.approx((0.008, 0.02))
+        assert got.shapes["f1"][1].size == pytest.approx((0.01, 0.005, 0.002))
+        assert got.shapes["f1"][1].pos == pytest.approx((0.01, 0, 0))
+        (f2,) = got.shapes["f2"]
+        assert f2.type == "capsule" and f2.size == pytest.approx((0.007, 0.01))
+    for a, b in zip(c.shapes["f2"], x.shapes["f2"]):
+        assert np.allclose(np.abs(a.quat), np.abs(b.quat), atol=1e-6)

@@ -9,10 +9,14 @@
   MuJoCo defaults are 1) of type box, cylinder, sphere or capsule (any other type, as a mesh or an
   ellipsoid, makes the body's geometry unusable); ``size``, ``pos``, ``quat`` / ``euler`` (degrees
   unless the file's ``<compiler angle="radian">``; the ``eulerseq``, lower case rotating axes as
-  in MuJoCo) or ``fromto``.  Geom
-  classes (``<default>``) are not resolved: a geom that takes its type or size from a class reads
-  as MuJoCo's own defaults would (type sphere), so such files are best given with explicit
-  attributes.
+  in MuJoCo) or ``fromto``.  The file is compiled by MuJoCo itself where it can be (its
+  ``<default>`` classes, ``childclass``, included files and every orientation form resolved
+  as MuJoCo resolves them; the shapes are then the compiled model's ``geom_type``, ``geom_size``,
+  ``geom_pos``, ``geom_quat`` per body, ``geom_contype`` / ``geom_conaffinity`` telling visual
+  geoms).  A file MuJoCo cannot compile (its mesh files missing, as in a kinematics-only copy) is
+  read from its XML instead: explicit attributes, and the ``<default>`` classes' ``geom``
+  attributes a geom takes through ``class`` or its bodies' ``childclass`` (nested classes
+  inherit), which covers the common files.
 
 A link with a mesh (or an unreadable) collision shape is listed in ``CollisionShapes.mesh``: the
 MJCF model then uses the capsules of :mod:`handopt.physics.model` on that link, as on a link
@@ -107,17 +111,84 @@ def _urdf(root: ET.Element, where: str) -> CollisionShapes:
     return out
 
 
+_MJ_TYPES = {2: "sphere", 3: "capsule", 5: "cylinder", 6: "box"}   # mjtGeom: SPHERE, CAPSULE, CYLINDER, BOX
+_MJ_SIZES = {"sphere": 1, "capsule": 2, "cylinder": 2, "box": 3}
+
+
+def _mjcf_compiled(path: Path) -> CollisionShapes | None:
+    """The shapes of an MJCF file as MuJoCo compiles it (classes resolved), or None when MuJoCo is
+    missing or cannot compile the file."""
+    try:
+        import mujoco
+    except ImportError:
+        return None
+    try:
+        m = mujoco.MjModel.from_xml_path(str(path))
+    except Exception:   # noqa: BLE001 - mujoco raises ValueError (and others) for files it cannot compile
+        return None
+    out = CollisionShapes()
+    per: dict = {}
+    bad: set = set()
+    for g in range(m.ngeom):
+        b = int(m.geom_bodyid[g])
+        if b == 0 or (int(m.geom_contype[g]) == 0 and int(m.geom_conaffinity[g]) == 0):
+            continue   # the world's geoms, visual geoms
+        name = m.body(b).name
+        t = _MJ_TYPES.get(int(m.geom_type[g]))
+        if t is None:
+            bad.add(name)
+            continue
+        size = tuple(float(v) for v in m.geom_size[g][:_MJ_SIZES[t]])
+        per.setdefault(name, []).append(Shape(t, size, tuple(float(v) for v in m.geom_pos[g]),
+                                              tuple(float(v) for v in m.geom_quat[g])))
+    for b in range(1, m.nbody):
+        name = m.body(b).name
+        if name in bad:
+            out.mesh.append(name)
+        elif name in per:
+            out.shapes[name] = per[name]
+    return out
+
+
+def _geom_defaults(root: ET.Element) -> dict:
+    """``<default>`` class name -> the geom attributes it gives (nested classes inherit; the
+    unnamed top-level default is ``"main"``, MuJoCo's name for it)."""
+    out: dict = {}
+
+    def walk(d, inherited):
+        mine = dict(inherited)
+        g = d.find("geom")
+        if g is not None:
+            mine.update(g.attrib)
+        out[d.get("class", "main")] = mine
+        for c in d.findall("default"):
+            walk(c, mine)
+
+    for d in root.findall("default"):
+        walk(d, {})
+    return out
+
+
 def _mjcf(root: ET.Element, where: str) -> CollisionShapes:
     from scipy.spatial.transform import Rotation
 
     comp = root.find("compiler")
     degrees = comp is None or comp.get("angle", "degree") != "radian"
     seq = comp.get("eulerseq", "xyz") if comp is not None else "xyz"
+    classes = _geom_defaults(root)
     out = CollisionShapes()
-    for body in root.iter("body"):
+
+    def bodies(el, childclass):
+        for b in el.findall("body"):
+            cc = b.get("childclass", childclass)
+            yield b, cc
+            yield from bodies(b, cc)
+
+    for body, childclass in [bc for wb in root.iter("worldbody") for bc in bodies(wb, "main")]:
         name = body.get("name")
         shapes, unusable = [], False
-        for k, g in enumerate(body.findall("geom")):
+        for k, g0 in enumerate(body.findall("geom")):
+            g = {**classes.get("main", {}), **classes.get(g0.get("class", childclass), {}), **g0.attrib}
             if g.get("contype", "1") == "0" and g.get("conaffinity", "1") == "0":
                 continue   # a visual geom
             what = f"{where}: body {name!r} geom {g.get('name', k)!r}"
@@ -139,8 +210,7 @@ def _mjcf(root: ET.Element, where: str) -> CollisionShapes:
                 continue
             need = {"box": 3, "sphere": 1, "capsule": 2, "cylinder": 2}[t]
             if len(sz) < need or not all(x > 0 for x in sz[:need]):
-                raise SpecError(f"{what}: a {t} needs {need} positive sizes, got {g.get('size')!r} "
-                                "(sizes from a <default> class are not read)")
+                raise SpecError(f"{what}: a {t} needs {need} positive sizes, got {g.get('size')!r}")
             pos = _floats(g.get("pos", "0 0 0"), 3, f"{what} pos")
             if g.get("quat") is not None:
                 q = np.array(_floats(g.get("quat"), 4, f"{what} quat"))
@@ -169,5 +239,6 @@ def file_collision(path) -> CollisionShapes:
     if root.tag == "robot":
         return _urdf(root, str(p))
     if root.tag == "mujoco":
-        return _mjcf(root, str(p))
+        compiled = _mjcf_compiled(p)
+        return compiled if compiled is not None else _mjcf(root, str(p))
     raise SpecError(f"hand {p}: expected a URDF <robot> or an MJCF <mujoco> file, got <{root.tag}>")
