@@ -1077,7 +1077,7 @@ def _drive_flags(args) -> dict:
     for flag, v in (("--joint-torque", args.joint_torque), ("--squeeze", args.squeeze)):
         if v is not None and not (np.isfinite(v) and v > 0):
             raise CLIError(f"{flag}: expected a positive number, got {v:g}")
-    return {"joint_torque": args.joint_torque, "squeeze_deg": args.squeeze}
+    return {"joint_torque": args.joint_torque, "squeeze_deg": args.squeeze, "self_collision": args.self_collision}
 
 
 def cmd_export_mjcf(args):
@@ -1165,6 +1165,8 @@ def _add_physics_parsers(sub):
                                                           "(default: the hand kind's, handopt.physics.model)")
         p.add_argument("--squeeze", type=float, help="squeeze beyond the reached posture in degrees of each "
                                                      "drive's leader joint (default 15)")
+        p.add_argument("--self-collision", action="store_true",
+                       help="the hand's geoms also collide with each other (not where they touch at the open posture)")
         p.add_argument("--json", action="store_true")
         p.set_defaults(flags={"grasps": "--grasps", "joint_torque": "--joint-torque", "squeeze_deg": "--squeeze",
                               "n_samples": "--samples"})

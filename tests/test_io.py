@@ -184,7 +184,8 @@ def test_hand_length_from_a_wrist_mount(tmp_path):
         assert h.hand_length == pytest.approx(want, rel=1e-6), kw
         assert "wrist mount (origin of link 'mount')" in h.length_rule
         assert np.allclose(h.model.palm_offset.numpy()[:3, :3], ref.model.palm_offset.numpy()[:3, :3], atol=1e-6)
-    for xyz, mv in (((0.25 + 0.0476, 0.0, 0.0108), False), ((-0.09, 0.0, 0.0), False), (tuple(float(v) for v in -w), True)):
+    wrist_at_palm_origin = tuple(float(v) for v in -w)
+    for xyz, mv in (((0.25 + 0.0476, 0.0, 0.0108), False), ((-0.09, 0.0, 0.0), False), (wrist_at_palm_origin, True)):
         h = import_hand(_mounted(src, tmp_path, xyz, movable=mv, name="far.urdf"), TIPS)
         assert h.hand_length == pytest.approx(ref.hand_length, rel=1e-9) and "no wrist mount" in h.length_rule
 

@@ -39,7 +39,7 @@ def test_mjcf_forward_kinematics_equal_the_chain(hand):
     from handopt.physics.model import hand_mjcf
 
     h = load(hand)
-    hm = hand_mjcf(hand)
+    hm = hand_mjcf(hand)   # (no self-collision, the default: driven to a random pose, digits may meet)
     m, d = _compiled(hm)
     act = h.actuation
     # one position actuator per drive, a joint equality per follower joint
@@ -120,6 +120,48 @@ def _gripper(tmp_path):
              tip_frame="link", hand_length=0.1852)
     act = Actuation(np.ones((2, 1)), np.zeros(2), np.array([[0.0, 0.03]]))   # one drive, both jaws
     return build_hand(h.model, act, h.hand_length, "imported"), act
+
+
+def test_digits_collide_with_each_other_not_where_they_touch_at_rest(tmp_path):
+    """Self-collision: the gripper's jaws driven past each other (no object) stop where their capsules
+    meet, and pass through each other without it; the human model leaves out exactly the body pairs
+    whose geoms touch at the open posture, and no run of its grasp test diverges."""
+    from handopt.api import load
+    from handopt.physics.model import build_hand, hand_mjcf
+
+    p = tmp_path / "gripper.urdf"
+    p.write_text(GRIPPER.replace('upper="0.03"', 'upper="0.045"'))
+    h = load(p, tips=["left_tip", "right_tip", "stub_a", "stub_b", "stub_c"], palm="palm", palm_frame="link",
+             tip_frame="link", hand_length=0.1852)
+    act = Actuation(np.ones((2, 1)), np.zeros(2), np.array([[0.0, 0.045]]))
+    gap = {}
+    for sc in (True, False):
+        hm = build_hand(h.model, act, h.hand_length, "imported", self_collision=sc)
+        m, d = _compiled(hm)
+        d.ctrl[:] = hm.ctrl(act, [0.045])
+        for _ in range(500):
+            mujoco.mj_step(m, d)
+        gap[sc] = float(d.site("thumb_tip").xpos[1] - d.site("index_tip").xpos[1])   # left jaw y - right jaw y
+        assert ("digits collide with each other" in hm.collision) == sc
+    from handopt.physics.model import CAPSULE_RADIUS_HL as R
+
+    touch = 0.1852 * (R["thumb"][0] + R["finger"][0])   # the two jaws' distal capsule radii (16.9 mm)
+    assert gap[False] < -0.005                  # through each other: the jaws swapped sides
+    assert abs(gap[True] - touch) < 0.002       # stopped where the capsules meet (their ends tilt to the nail: ~1 mm)
+    assert hand_mjcf("human").excluded == []          # the default: no self-collision
+    hm = hand_mjcf("human", self_collision=True)
+    m, d = _compiled(hm)
+    excl = {(e.get("body1"), e.get("body2")) for e in hm.root.find("contact").findall("exclude")}
+    assert excl == set(hm.excluded) and ("palm", "thumb_metacarpal") in excl
+    # the open posture: with the exclusions no two hand bodies are in contact
+    from handopt.physics.model import open_actuators
+
+    ha = load("human").actuation
+    q = ha.coupling @ open_actuators(ha) + ha.offsets
+    for k, jn in enumerate(hm.joints):
+        d.qpos[m.joint(jn).qposadr[0]] = q[k]
+    mujoco.mj_forward(m, d)
+    assert d.ncon == 0
 
 
 def test_parallel_gripper_holds_a_box_that_fits_not_a_larger_sphere(tmp_path):

@@ -16,13 +16,15 @@ For every grasp type (``handopt.physics.objects``) and one hand:
    (no gravity; its pose then is the *start pose*) and gravity (9.81 m/s^2) points along the palm
    frame's ``+x, -x, +y, -y, +z, -z`` in turn, ``PHASE_S`` each.
 4. **Held** when, in most of ``REPEATS`` runs from perturbations of the object's start pose
-   (:func:`perturbations`: the unperturbed pose and antithetic pairs drawn from the seed;
+   (:func:`perturbations`: the unperturbed pose and antithetic pairs along seeded orthogonal directions;
    ``slip_mm``, ``turn_deg``, ``contacts``: their medians; ``held_runs``: how many runs held it;
    ``marginal``: the runs disagree), for the whole of step 3 the object's centre stays within ``SLIP_HL`` x hand
    length (9.3 mm for a 185.2 mm hand) and its orientation within ``TURN_DEG`` of its start
    pose, both in the palm frame (orientation: none for a sphere, the axis's tilt for a cylinder
    or disc, the whole rotation for a box).  ``slip_mm`` / ``turn_deg``: the largest excursions;
-   ``contacts``: the hand geoms touching the object at release.
+   ``contacts``: the hand geoms touching the object at release.  A run whose simulation diverged
+   (MuJoCo's bad-acceleration/velocity/position warnings: it resets the state, putting the object
+   back) is not held, and counted in ``unstable_runs``.
 
 A hand geom more than ``PASS_DEPTH_HL`` x hand length inside the object in the open posture (the
 human thumb lies under the palm plane), and every geom on the bodies below it (the rest of that
@@ -49,6 +51,7 @@ import pandas as pd
 from ..spec import SpecError
 from .model import (
     HUMAN_HAND_LENGTH,
+    open_actuators,
     HandMJCF,
     _fmt,
     _quat,
@@ -74,7 +77,7 @@ PASS_DEPTH_HL = 0.005     # a hand geom this deep in the object at the open post
 class GraspTestResult:
     hand: str
     table: pd.DataFrame      # grasp, name, kind, shape, across_mm, mass_g, distance, held, marginal, held_runs,
-    #                          slip_mm, turn_deg, contacts
+    #                          slip_mm, turn_deg, contacts, unstable_runs
     seed: int
     settings: dict
     seconds: float
@@ -88,6 +91,11 @@ class GraspTestResult:
     def n_marginal(self) -> int:
         """Grasps whose runs disagree (held in some, not all; counted in :attr:`n_held` when in most)."""
         return int(self.table["marginal"].sum()) if "marginal" in self.table else 0
+
+    @property
+    def n_unstable(self) -> int:
+        """Runs whose simulation diverged (MuJoCo reset it; counted as not held)."""
+        return int(self.table["unstable_runs"].sum()) if "unstable_runs" in self.table else 0
 
     @property
     def n_grasps(self) -> int:
@@ -104,25 +112,13 @@ class GraspTestResult:
                          "across_mm": round(float(r.across_mm), 3), "mass_g": float(r.mass_g),
                          "distance": float(r.distance), "held": bool(r.held), "marginal": bool(r.marginal),
                          "held_runs": int(r.held_runs), "slip_mm": round(float(r.slip_mm), 4),
-                         "turn_deg": round(float(r.turn_deg), 4), "contacts": int(r.contacts)})
+                         "turn_deg": round(float(r.turn_deg), 4), "contacts": int(r.contacts),
+                         "unstable_runs": int(getattr(r, "unstable_runs", 0))})
         return {"hand": self.hand, "grasps_held": self.n_held, "grasps_marginal": self.n_marginal,
+                "unstable_runs": self.n_unstable,
                 "n_grasps": self.n_grasps, "by_class": self.by_class(),
                 "seed": self.seed, "settings": self.settings, "seconds": round(self.seconds, 3),
                 "timings": {k: round(v, 3) for k, v in self.timings.items()}, "grasps": rows}
-
-
-def open_actuators(actuation) -> np.ndarray:
-    """Actuator values whose joint angles come nearest to the flat hand (q = 0), inside the ranges."""
-    from scipy.optimize import lsq_linear
-
-    lo, hi = actuation.ranges[:, 0], actuation.ranges[:, 1]
-    free = hi - lo > 1e-12
-    u = lo.copy()
-    if free.any():
-        C = actuation.coupling[:, free]
-        rhs = -(actuation.offsets + actuation.coupling[:, ~free] @ lo[~free])
-        u[free] = lsq_linear(C, rhs, bounds=(lo[free], hi[free])).x if C.size else lo[free]
-    return u
 
 
 def _object_xml(root: ET.Element, obj, hand_length: float, pos, R):
@@ -235,12 +231,12 @@ def simulate(hm: HandMJCF, actuation, obj, u_open, u_grasp, seed: int = 0, frame
         below[g] = set(chain)
     fromto = np.zeros(6)
 
+    contype = {g: int(m.geom_contype[g]) for g in hand_geoms}   # (the hand's own, with self-collision 3)
+
     def apply_pass():   # the palm (a child of the world) passes alone, a digit's geom with its distal bodies
         bodies = {int(m.geom_bodyid[g]) for g in deep if m.body_parentid[m.geom_bodyid[g]] != 0}
-        for g in deep:
-            m.geom_contype[g] = 0
-        for g in hand_geoms:
-            m.geom_contype[g] = 0 if (below[g] & bodies or g in deep) else 1
+        for g in hand_geoms:   # contype 0: no contact with the object (conaffinity 1); other hand geoms still
+            m.geom_contype[g] = 0 if (below[g] & bodies or g in deep) else contype[g]
 
     def clear_passed():
         for g in list(deep):
@@ -294,8 +290,13 @@ def simulate(hm: HandMJCF, actuation, obj, u_open, u_grasp, seed: int = 0, frame
         slip, turn = max(slip, a), max(turn, b)
     if frames:
         frames(m, d, "loaded")
-    held = bool(slip <= SLIP_HL * HL and turn <= TURN_DEG)
-    return {"held": held, "slip_mm": slip * 1000, "turn_deg": turn, "contacts": contacts, "passed": n_start - n_inside}
+    # MuJoCo resets a diverging simulation (and warns); the object then sits back where it started, so a
+    # run that diverged anywhere is not held, whatever its slip
+    W = mujoco.mjtWarning
+    unstable = any(int(d.warning[w].number) for w in (W.mjWARN_BADQACC, W.mjWARN_BADQVEL, W.mjWARN_BADQPOS))
+    held = bool(slip <= SLIP_HL * HL and turn <= TURN_DEG) and not unstable
+    return {"held": held, "slip_mm": slip * 1000, "turn_deg": turn, "contacts": contacts, "passed": n_start - n_inside,
+            "unstable": unstable}
 
 
 def human_targets(manifold):
@@ -312,7 +313,7 @@ def human_targets(manifold):
 def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, grasps=None, seed: int = 0,
                manifold=None, joint_torque: float | None = None, squeeze_deg: float | None = None,
                n_samples: int = 20000, steps: int = 100, reach_seed: int = 0, repeats: int = REPEATS,
-               objects_file=None, frames=None,
+               objects_file=None, frames=None, self_collision: bool = False,
                **frame_options) -> GraspTestResult:
     """The grasp test (module docstring) of any hand :func:`handopt.api.load` reads.
 
@@ -322,7 +323,8 @@ def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, 
     ``seed`` varies only the objects' start poses); ``repeats``: runs per grasp (the unperturbed
     one and antithetic pairs of perturbations; held: by most of them; an odd number);
     ``frames(grasp, model, data, phase)``: called at
-    the open, closed and loaded moments of each grasp (pictures)."""
+    the open, closed and loaded moments of each grasp (pictures); ``self_collision``: the hand's
+    geoms also collide with each other (:func:`handopt.physics.model.build_hand`; off by default)."""
     from ..api import load_manifold
     from ..reach import nearest_reachable
     from .objects import grasp_objects
@@ -336,7 +338,8 @@ def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, 
         name = h.model.name if h.source != "spec" else hand.name
     else:
         name = str(hand)
-    hm = build_hand(h.model, h.actuation, h.hand_length, kind, settings, name=name, collision=own_collision(hand, h))
+    hm = build_hand(h.model, h.actuation, h.hand_length, kind, settings, name=name, collision=own_collision(hand, h),
+                    self_collision=self_collision)
     objs = {o.grasp: o for o in grasp_objects(objects_file)}
     fm = load_manifold(manifold)
     Y, glist = human_targets(fm)
@@ -364,7 +367,8 @@ def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, 
         n_ok = sum(x["held"] for x in runs)
         r = {"held": n_ok * 2 > repeats, "marginal": 0 < n_ok < repeats, "held_runs": int(n_ok),
              **{key: float(np.median([x[key] for x in runs])) for key in ("slip_mm", "turn_deg")},
-             "contacts": int(np.median([x["contacts"] for x in runs])), "passed": runs[0]["passed"]}
+             "contacts": int(np.median([x["contacts"] for x in runs])), "passed": runs[0]["passed"],
+             "unstable_runs": int(sum(x["unstable"] for x in runs))}
         rows.append({"grasp": g.number, "name": g.name, "kind": g.kind, "shape": o.shape,
                      "across_mm": o.across_mm * h.hand_length / HUMAN_HAND_LENGTH, "mass_g": o.mass * 1000,
                      "distance": float(dist[k]), **r})
@@ -372,7 +376,7 @@ def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, 
     st = {"kind": kind, "joint_torque_nm": settings.joint_torque, "squeeze_deg": settings.squeeze_deg,
           "slip_mm": SLIP_HL * h.hand_length * 1000, "turn_deg": TURN_DEG, "hand_length_mm": h.hand_length * 1000,
           "n_samples": int(n_samples), "steps": int(steps), "reach_seed": int(reach_seed), "repeats": int(repeats),
-          "collision": hm.collision}
+          "collision": hm.collision, "self_collision": bool(self_collision)}
     return GraspTestResult(name, pd.DataFrame(rows), int(seed), st, t3 - t0,
                            {"load": t1 - t0, "reach": t2 - t1, "physics": t3 - t2})
 
@@ -386,8 +390,9 @@ def format_table(res: GraspTestResult) -> str:
                      f"{'yes' if r.held else 'no':>5} {r.slip_mm:>7.1f} {r.turn_deg:>6.1f} {r.contacts:>8d} "
                      f"{r.held_runs:>2d}/{res.settings['repeats']}")
     cls = ", ".join(f"{k} {v['held']}/{v['of']}" for k, v in sorted(res.by_class().items()))
+    unstable = f"; {res.n_unstable} runs diverged (not held)" if res.n_unstable else ""
     lines.append(f"{res.hand}: {res.n_held} of {res.n_grasps} grasps held ({cls}); {res.n_marginal} marginal (runs "
-                 f"disagree); seed {res.seed}, "
+                 f"disagree){unstable}; seed {res.seed}, "
                  f"{res.seconds:.1f} s")
     return "\n".join(lines)
 

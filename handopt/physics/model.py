@@ -18,8 +18,18 @@ Collision geometry (``CAPSULE_RADIUS_HL``, ``PALM_HALF_THICKNESS_HL``)
     normal (so the capsule's surface reaches the nail).  Radii are fractions of the hand length,
     by the segment's place counted from the fingertip (distal, middle, proximal, metacarpal), so a
     design is padded like a human hand of its length.  The palm is a box spanning the digits'
-    first driven joints in the palm plane.  Hand geoms collide with objects only, not with each
-    other (``contype=1 conaffinity=0``; objects ``contype=0 conaffinity=1``).
+    first driven joints in the palm plane.  By default hand geoms collide with objects only, not
+    with each other (``contype=1 conaffinity=0``; objects ``contype=0 conaffinity=1``).
+    ``self_collision=True`` (``--self-collision``): they also collide with each other
+    (``contype=3 conaffinity=2``), so a finger cannot pass through another or through the palm,
+    except for what MuJoCo leaves out by itself (a body and its parent) and the pairs of bodies
+    whose geoms already touch at the open posture (every actuator at the value nearest the flat
+    hand): those are listed as ``<contact><exclude>`` (``HandMJCF.excluded``), since geometry that
+    overlaps at rest (neighbouring metacarpals, the human thumb under the palm plane) is padding,
+    not an obstacle; hand-hand contacts are frictionless (``condim=1``; hand-object contacts take
+    the object's ``condim=4``).  Measured on the human model (README): self-collision holds more
+    (18-21 of 33 over seeds 0-9, against 16-17 without) and makes the count depend more on the
+    seed (a spread of 3 against 1), so it is an option, not the default.
     Values (a 185.2 mm hand): finger radii 8.0 / 8.7 / 9.6 mm (distal / middle / proximal), thumb
     8.9 / 10.0 mm, metacarpals 13.9 mm, palm 29.6 mm thick.  ESTIMATED from typical finger
     breadths of adult hands (about 16-20 mm across the interphalangeal joints, tapering distally)
@@ -173,6 +183,7 @@ class HandMJCF:
     geoms: list[str]                  # the hand's collision geoms
     slide: list[bool] = field(default_factory=list)   # per actuator: its leader is a slide joint
     collision: str = "capsules"       # where the collision geometry came from (build_hand)
+    excluded: list = field(default_factory=list)      # body pairs left out of self-collision (touching at rest)
 
     def xml(self) -> str:
         ET.indent(self.root)
@@ -186,10 +197,11 @@ class HandMJCF:
 
 
 def build_hand(model, actuation, hand_length: float, kind: str = "imported", settings: DriveSettings | None = None,
-               name: str | None = None, collision=None) -> HandMJCF:
+               name: str | None = None, collision=None, self_collision: bool = False) -> HandMJCF:
     """The MJCF tree of a hand given as :class:`~handopt.kinematics.HandModel` + :class:`Actuation`.
     ``collision``: the file's own primitive shapes (:func:`handopt.physics.collision.file_collision`);
-    a link that has them gets them in place of its capsules (the palm link: of the palm box)."""
+    a link that has them gets them in place of its capsules (the palm link: of the palm box);
+    ``self_collision``: hand geoms collide with each other (module docstring)."""
     require_mujoco()
     settings = settings or DRIVE_DEFAULTS[kind]
     HL = float(hand_length)
@@ -270,7 +282,12 @@ def build_hand(model, actuation, hand_length: float, kind: str = "imported", set
     ET.SubElement(root, "option", timestep=str(TIMESTEP), integrator="implicitfast", cone="elliptic",
                   impratio="10", gravity="0 0 0")
     default = ET.SubElement(root, "default")
-    ET.SubElement(default, "geom", contype="1", conaffinity="0", condim="4", friction=_fmt(FRICTION),
+    # condim 1 with self-collision: hand-hand contacts are frictionless (with friction, two light digits
+    # pressed together by stiff drives made the human model's simulation unstable in 2 of 33 grasps);
+    # a contact takes the larger condim of its two geoms, so hand-object contacts keep the objects' 4
+    ET.SubElement(default, "geom", contype=str(HAND_CONTYPE if self_collision else 1),
+                  conaffinity=str(HAND_CONAFFINITY if self_collision else 0), condim="1" if self_collision else "4",
+                  friction=_fmt(FRICTION),
                   density="1000", rgba="0.85 0.7 0.6 1")
     ET.SubElement(default, "joint", damping=f"{settings.damping:.9g}", armature=f"{settings.armature:.9g}")
     world = ET.SubElement(root, "worldbody")
@@ -384,7 +401,55 @@ def build_hand(model, actuation, hand_length: float, kind: str = "imported", set
         note = f"capsules (the file's collision geometry is a mesh on {len(collision.mesh)} links)"
     else:
         note = "capsules"
-    return HandMJCF(root, name, HL, settings, list(model.joint_names), actuators, cols, leaders, geoms, slides, note)
+    hm = HandMJCF(root, name, HL, settings, list(model.joint_names), actuators, cols, leaders, geoms, slides, note)
+    if self_collision:
+        hm.excluded = _exclude_touching_at_rest(hm, actuation)
+        note += (f"; digits collide with each other ({len(hm.excluded)} body pairs touching at the open posture "
+                 "excluded)")
+    hm.collision = note
+    return hm
+
+
+HAND_CONTYPE, HAND_CONAFFINITY = 3, 2   # hand geoms: bit 1 meets objects (conaffinity 1), bit 2 other hand geoms
+
+
+def open_actuators(actuation) -> np.ndarray:
+    """Actuator values whose joint angles come nearest to the flat hand (q = 0), inside the ranges."""
+    from scipy.optimize import lsq_linear
+
+    lo, hi = actuation.ranges[:, 0], actuation.ranges[:, 1]
+    free = hi - lo > 1e-12
+    u = lo.copy()
+    if free.any():
+        C = actuation.coupling[:, free]
+        rhs = -(actuation.offsets + actuation.coupling[:, ~free] @ lo[~free])
+        u[free] = lsq_linear(C, rhs, bounds=(lo[free], hi[free])).x if C.size else lo[free]
+    return u
+
+
+def _exclude_touching_at_rest(hm: HandMJCF, actuation) -> list[tuple[str, str]]:
+    """Add ``<contact><exclude>`` for every pair of hand bodies whose geoms touch at the open
+    posture (:func:`open_actuators`); returns the pairs (body names)."""
+    mujoco = require_mujoco()
+    m = mujoco.MjModel.from_xml_string(hm.xml())
+    d = mujoco.MjData(m)
+    q = actuation.coupling @ open_actuators(actuation) + actuation.offsets
+    for k, jn in enumerate(hm.joints):
+        d.qpos[m.joint(jn).qposadr[0]] = q[k]
+    mujoco.mj_forward(m, d)
+    pairs = set()
+    for c in d.contact[:d.ncon]:
+        if c.dist < 0:
+            a, b = (m.body(int(m.geom_bodyid[g])).name for g in (c.geom1, c.geom2))
+            if a != b:
+                pairs.add(tuple(sorted((a, b))))
+    if pairs:
+        contact = hm.root.find("contact")
+        if contact is None:
+            contact = ET.SubElement(hm.root, "contact")
+        for a, b in sorted(pairs):
+            ET.SubElement(contact, "exclude", body1=a, body2=b)
+    return sorted(pairs)
 
 
 def load_for_physics(hand, tips=None, palm=None, actuation=None, hand_length=None, **frame_options):
@@ -414,10 +479,11 @@ def own_collision(hand, h):
 
 
 def hand_mjcf(hand, *, tips=None, palm=None, actuation=None, hand_length=None, joint_torque=None,
-              squeeze_deg=None, **frame_options) -> HandMJCF:
+              squeeze_deg=None, self_collision: bool = False, **frame_options) -> HandMJCF:
     """The MJCF model of any hand (a reference name, a hand file, a URDF/MJCF with ``tips``, a
-    HandSpec); ``joint_torque`` (N m) and ``squeeze_deg`` override the hand kind's defaults."""
+    HandSpec); ``joint_torque`` (N m) and ``squeeze_deg`` override the hand kind's defaults;
+    ``self_collision``: :func:`build_hand`'s."""
     h, kind = load_for_physics(hand, tips, palm, actuation, hand_length, **frame_options)
     return build_hand(h.model, h.actuation, h.hand_length, kind, drive_settings(kind, joint_torque, squeeze_deg),
-                      collision=own_collision(hand, h))
+                      collision=own_collision(hand, h), self_collision=self_collision)
 
