@@ -270,6 +270,25 @@ def capability_table(hands, manifold=None, progress=None, **kw):
     return df
 
 
+def study_front_rows(studies, manifold=None, progress=None) -> list[dict]:
+    """Rows of :func:`capability_table` for every design on each study's AI-vs-actuators front
+    (``source`` ``study:NAME#TRIAL``), their capability AI as recorded with the study, computed and
+    recorded (:func:`handopt.study.results.record_front_capability`) where missing."""
+    from .study.results import (completed, front_ai_actuators, ai_key, record_front_capability, trial_capability)
+
+    rows = []
+    for st in studies:
+        record_front_capability(st, manifold, progress=progress)
+        for t in front_ai_actuators(completed(st), ai_key(st)):
+            rec = (st.user_attrs.get("front_capability") or {}).get(str(t.number)) or {}
+            rows.append({"hand": f"{st.study_name} #{t.number}", "source": f"study:{st.study_name}#{t.number}",
+                         "drives": int(t.user_attrs["n_actuators"]), "joints": int(t.user_attrs["n_joints"]),
+                         "ai_capability": float(trial_capability(st, t)),
+                         "fraction_reproduced": t.user_attrs.get("capability_fraction", rec.get("capability_fraction")),
+                         "seconds": float("nan")})
+    return rows
+
+
 def plot_drives(table, out, title: str | None = None):
     """Drives (actuators) against capability AI, one labelled point per hand, the human test set's
     AI (the ceiling) as a line."""
@@ -278,6 +297,13 @@ def plot_drives(table, out, title: str | None = None):
     from .figures import subplots
 
     fig, ax = subplots(figsize=(7.0, 4.4))
+    fronts = table[table.source.str.startswith("study:")]
+    for k, (name, part) in enumerate(fronts.groupby(fronts.source.str.slice(6).str.partition("#")[0], sort=False)):
+        part = part.sort_values("drives")
+        ax.step(part.drives, part.ai_capability.cummax(), where="post", color=f"C{4 + k}", lw=0.9, alpha=0.8)
+        ax.plot(part.drives, part.ai_capability, ".", color=f"C{4 + k}", ms=5,
+                label=f"front of study {name} (best {part.ai_capability.max():.1f})")
+    table = table[~table.source.str.startswith("study:")]
     for i, r in enumerate(table.itertuples(index=False)):
         kind = "C0" if r.source.startswith("results/") else ("C2" if r.source.startswith("gallery:") else "k")
         ax.plot(r.drives, r.ai_capability, "o", color=kind, ms=6)
@@ -295,9 +321,9 @@ def plot_drives(table, out, title: str | None = None):
     ax.set_xscale("log")
     ax.set_xlabel("drives (actuators), log scale")
     ax.set_ylabel("capability AI [%]")
-    ax.set_ylim(0, 1.1 * max([top or 0.0, *table.ai_capability, 1.0]))
+    ax.set_ylim(0, 1.1 * max([top or 0.0, *table.ai_capability, *fronts.ai_capability, 1.0]))
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=7, loc="center right")
+    ax.legend(fontsize=6.5, loc="lower right")
     ax.set_title(title or "What a hand can reproduce: capability AI against drives", fontsize=10)
     fig.tight_layout()
     out = Path(out)

@@ -602,7 +602,19 @@ def cmd_capability(args):
     from .capability import capability_table, default_hand_set, plot_drives
 
     hands = args.hands or default_hand_set()
-    table = capability_table(hands, _manifold(args), progress=lambda name: print(f"  {name}", file=sys.stderr))
+    fm = _manifold(args)
+    table = capability_table(hands, fm, progress=lambda name: print(f"  {name}", file=sys.stderr))
+    if args.studies:   # every front design of these studies (capability recorded with each study)
+        import pandas as pd
+
+        from .capability import study_front_rows
+        from .study import load_study
+
+        rows = study_front_rows([load_study(n, _study_storage(args)) for n in args.studies], fm,
+                                progress=lambda t: print(f"  trial {t}", file=sys.stderr))
+        attrs = dict(table.attrs)
+        table = pd.concat([table, pd.DataFrame(rows)], ignore_index=True)
+        table.attrs.update(attrs)
     out = {}
     if args.output:
         out["figure"] = str(plot_drives(table, args.output))
@@ -1305,6 +1317,10 @@ def build_parser() -> argparse.ArgumentParser:
                                              ".actuation.yaml); default: reference hands, shipped designs, "
                                              "hands/third_party/*.yaml")
     cp.add_argument("-o", "--output", help="PNG of drives against capability AI (and a CSV beside it)")
+    cp.add_argument("--studies", nargs="+", metavar="STUDY",
+                    help="also every design on these studies' AI-vs-actuators fronts (their capability AI recorded "
+                         "with each study, computed where missing)")
+    cp.add_argument("--storage", help=STORAGE_HELP)
     cp.add_argument("--json", action="store_true")
     cp.add_argument("--manifold")
     cp.set_defaults(func=cmd_capability)

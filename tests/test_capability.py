@@ -268,3 +268,34 @@ def test_freeing_a_coupling_of_a_shipped_design_never_lowers_it(manifold):
     a = capability(model, act, hl, manifold).ai_capability
     b = capability(model, _with_free_joint(act, joint), hl, manifold).ai_capability
     assert b >= a, (a, b)
+
+
+def test_capability_figure_takes_the_fronts_of_studies(monkeypatch, tmp_path):
+    """handopt capability --studies: every front design of each study, its capability AI recorded
+    with the study (computed once), drawn as that study's front beside the hands."""
+    import optuna
+    import pandas as pd
+
+    from handopt import capability as cap
+    from handopt import objectives
+    from handopt.study import results as R
+
+    study = optuna.create_study(directions=["maximize", "minimize"], study_name="toy")
+    for ai, k, nj in [(10.0, 1, 5), (30.0, 2, 9), (20.0, 3, 9), (40.0, 3, 12)]:
+        study.add_trial(optuna.trial.create_trial(values=[ai, k], user_attrs={"ai": ai, "n_actuators": k,
+                                                                             "n_joints": nj, "spec": "{}"}))
+    monkeypatch.setattr(R, "trial_spec", lambda t: t.number)
+    calls = []
+    monkeypatch.setattr(objectives, "capability_scores",
+                        lambda spec, fm: calls.append(spec) or {"ai_capability": 5.0 + spec,
+                                                                "capability_fraction": 0.1 * spec})
+    rows = cap.study_front_rows([study])
+    assert [r["source"] for r in rows] == ["study:toy#0", "study:toy#1", "study:toy#3"]
+    assert [r["ai_capability"] for r in rows] == [5.0, 6.0, 8.0] and [r["drives"] for r in rows] == [1, 2, 3]
+    assert rows[2]["fraction_reproduced"] == pytest.approx(0.3)
+    again = cap.study_front_rows([study])
+    assert [r["ai_capability"] for r in again] == [5.0, 6.0, 8.0] and calls == [0, 1, 3]   # recorded: not again
+    t = pd.DataFrame([{"hand": "human", "source": "human", "drives": 23, "joints": 23, "ai_capability": 63.0,
+                       "fraction_reproduced": 1.0, "seconds": 1.0}] + rows)
+    t.attrs["ai_human_test"] = 63.0
+    assert cap.plot_drives(t, tmp_path / "f.png").stat().st_size > 1000

@@ -61,8 +61,9 @@ UNITLESS = {
     # names, paths, selectors
     "--out": "a path", "--output": "a path", "--figure": "a path", "--plot": "a path", "--grasps-plot": "a path",
     "--results": "a folder", "--dataset": "a path", "--manifold": "a path", "--actuation": "a path",
-    "--storage": "a storage URL or path", "--study": "a study name", "--trial": "a trial selector",
-    "--trials": "trial selectors", "--palm": "a link name", "--kinds": "parameter kind names",
+    "--storage": "a storage URL or path", "--study": "a study name", "--studies": "study names",
+    "--trial": "a trial selector", "--trials": "trial selectors", "--palm": "a link name",
+    "--kinds": "parameter kind names",
     "gallery --hand": "a gallery hand name", "--render-dir": "a folder",
     "grasp-test --grasps": "grasp numbers", "--mapping": "a path", "--json-out": "a path",
     "--test-subjects": "subject labels", "--test-trials": "trial labels", "manifold compare --hands": "hand names",
