@@ -1,19 +1,24 @@
 # The robot hand study of robot_hand.yaml, optimising the capability AI (handopt.capability): the
 # paper's AI of the human test motion the design can reproduce (nearest reachable pose within the
 # human trial-to-trial distance), which does not depend on how the design is sampled.
-# 200 trials, multi-objective (max capability AI, min actuators); the paper AI is recorded beside it.
+# 200 trials (about 10 minutes on 2 cores), max capability AI, min actuators; the paper AI is recorded beside it.
 name: capability_hand
 description: >
   Anthropomorphic robot hand, 1..8 drives shared freely across digits, 0..4 joints per digit,
-  free thumb base pose, tilted flexion axes, searched for the capability AI.  Multi-objective TPE
-  (MOTPE, multivariate), its first trials the human-like template at 1..8 drives.
+  free thumb base pose, tilted flexion axes, searched for the capability AI by NSGA-II: its first
+  generation (20) is the human-like template at 1..8 drives and 12 jittered copies (each
+  continuous parameter moved by 10 % of its range).  (Measured on this study: multivariate TPE
+  found 7.7 / 29.1 / 38.7 / 47.8 / 57.8 % at 1 / 2 / 3 / 4 / 8 drives, NSGA-II 10.8 / 29.0 / 42.7
+  / 47.8 / 57.6 %.)
 seed: 2013
 n_trials: 200
 objectives: [ai_capability, actuators]
 record_grasps: false  # true: grasps reached (handopt.reach, a few seconds) for every trial; the fronts get them from `study pareto --grasps`
-sampler: {name: tpe, n_startup_trials: 20, multivariate: true}
+sampler: {name: nsga2, population_size: 20}
 sampling: {scheme: random, n: 20000}
 enqueue_template: true
+template_neighbours: 12
+neighbour_scale: 0.1
 design:
   hand_length_mm: 185.2
   actuators: [1, 8]
