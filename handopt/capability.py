@@ -298,7 +298,8 @@ def plot_drives(table, out, title: str | None = None):
 
     fig, ax = subplots(figsize=(7.0, 4.4))
     fronts = table[table.source.str.startswith("study:")]
-    for k, (name, part) in enumerate(fronts.groupby(fronts.source.str.slice(6).str.partition("#")[0], sort=False)):
+    study_of = fronts.source.map(lambda src: src[len("study:"):].partition("#")[0])
+    for k, (name, part) in enumerate(fronts.groupby(study_of, sort=False)):
         part = part.sort_values("drives")
         ax.step(part.drives, part.ai_capability.cummax(), where="post", color=f"C{4 + k}", lw=0.9, alpha=0.8)
         ax.plot(part.drives, part.ai_capability, ".", color=f"C{4 + k}", ms=5,
