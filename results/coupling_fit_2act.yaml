@@ -4,15 +4,15 @@ iterations: 60
 rms_deg: 8.723
 values:
   breadth_ratio: 0.4379049676025918
-  thumb_j0_start_deg: -9.374678802295767
-  thumb_j0_ratio: 1.1544235357134385
+  thumb_j0_start_deg: -9.374678802295872
+  thumb_j0_ratio: 1.154423535713435
   thumb_j0_sign: 1
   thumb_j1_start_deg: 10.0
-  thumb_j1_ratio: 0.33578417663075477
-  thumb_j2_start_deg: -4.748526052433645
-  thumb_j2_ratio: 0.9747570141123789
-  thumb_j3_start_deg: -5.6781898465839395
-  thumb_j3_ratio: 0.8527795824101005
+  thumb_j1_ratio: 0.3357841766307485
+  thumb_j2_start_deg: -4.7485260524349995
+  thumb_j2_ratio: 0.9747570141124015
+  thumb_j3_start_deg: -5.678189846578356
+  thumb_j3_ratio: 0.8527795824099531
   index_j0_start_deg: 7.162492882114114
   index_j0_ratio: 0.10000000000000002
   index_j0_sign: -1
