@@ -114,16 +114,26 @@ def human_targets(manifold):
     Y1, l1 = manifold.human_set("test")
     Y2, l2 = manifold.human_set("train")
     Y1, Y2 = np.asarray(Y1, np.float64), np.asarray(Y2, np.float64)
+    # every trajectory of both sets: a test trajectory's reference is the same subject's lowest-numbered
+    # other trial of the grasp, in either set (trial 2 in the training set for the paper's split; the
+    # other trial among the test subjects' own for a split by subjects)
+    import pandas as pd
+
+    Yall = np.concatenate([Y1, Y2])
+    lall = pd.concat([l1, l2], ignore_index=True)
+    trajs = {k: np.asarray(v) for k, v in lall.groupby(["grasp", "subject", "trial"]).groups.items()}
+    sample = lall["sample"].to_numpy()
     d_path = np.full(len(Y1), np.nan)
-    second = {k: np.asarray(v) for k, v in l2.groupby(["grasp", "subject"]).groups.items()}
-    for traj, i in l1.groupby(["grasp", "subject"]).groups.items():
+    for (g, s, tr), i in l1.groupby(["grasp", "subject", "trial"]).groups.items():
         i = np.asarray(i)
-        j = second.get(traj)
+        others = sorted(t for (g2, s2, t) in trajs if g2 == g and s2 == s and t != tr)
+        j = trajs[(g, s, others[0])] if others else None
         if j is None or len(j) < 2:
-            raise CapabilityError(f"manifold: grasp {traj[0]} of subject {traj[1]} has no trial-2 trajectory "
-                                  "(capability AI thresholds); refit with `handopt manifold build`")
-        j = j[np.argsort(l2["sample"].to_numpy()[j], kind="stable")]
-        d_path[i] = path_distance(Y1[i], Y2[j])
+            raise CapabilityError(f"manifold: grasp {g} of subject {s} has no second trial's trajectory (the "
+                                  "capability AI's thresholds need each test trajectory's repetition by the same "
+                                  "subject, in the test or the training set)")
+        j = j[np.argsort(sample[j], kind="stable")]
+        d_path[i] = path_distance(Y1[i], Yall[j])
     tau = trial_thresholds(manifold)
     tau_pose = tau.reindex(l1.grasp.to_numpy()).to_numpy(float)
     if not np.isfinite(tau_pose).all():

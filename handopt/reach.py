@@ -70,7 +70,8 @@ class ReachResult:
 
 # -- the human side ----------------------------------------------------------------------------
 def human_finals(manifold) -> tuple[np.ndarray, pd.DataFrame]:
-    """Final postures (F, 60) of both trials and their labels (grasp, subject, trial)."""
+    """Final postures (F, 60) of both sets and their labels (grasp, subject, trial: the recorded
+    trial number; 1 for the test set and 2 for the training set in an artifact that lacks it)."""
     ex = manifold.extras
     need = ["train_grasp", "train_subject", "train_is_final", "test_grasp", "test_subject", "test_is_final", "Y_test"]
     missing = [k for k in need if k not in ex]
@@ -81,8 +82,9 @@ def human_finals(manifold) -> tuple[np.ndarray, pd.DataFrame]:
     for which, trial, Y in (("test", 1, ex["Y_test"]), ("train", 2, manifold.gp.Y_train.numpy())):
         m = np.asarray(ex[f"{which}_is_final"], bool)
         Ys.append(np.asarray(Y)[m])
+        trials = np.asarray(ex[f"{which}_trial"])[m] if f"{which}_trial" in ex else trial
         labs.append(pd.DataFrame({"grasp": np.asarray(ex[f"{which}_grasp"])[m],
-                                  "subject": np.asarray(ex[f"{which}_subject"])[m], "trial": trial}))
+                                  "subject": np.asarray(ex[f"{which}_subject"])[m], "trial": trials}))
     Y = np.concatenate(Ys)
     lab = pd.concat(labs, ignore_index=True)
     if len(Y) == 0:
@@ -91,8 +93,10 @@ def human_finals(manifold) -> tuple[np.ndarray, pd.DataFrame]:
 
 
 def trial_thresholds(manifold, percentile: float = 100.0) -> pd.Series:
-    """Per grasp id: the ``percentile`` over subjects of the distance between the subject's
-    trial-1 and trial-2 finals of that grasp (100: the largest)."""
+    """Per grasp id: the ``percentile`` over subjects of the distance between the final postures
+    of the subject's first two trials of that grasp (trials 1 and 2; 100: the largest), whichever
+    set (test or training) each trial is in, so a manifold split by subjects has its thresholds
+    too.  A grasp that no subject recorded twice is one clear error."""
     if not (0 <= percentile <= 100):
         raise SpecError(f"percentile: expected 0..100, got {percentile!r}")
     Y, lab = human_finals(manifold)
@@ -100,11 +104,14 @@ def trial_thresholds(manifold, percentile: float = 100.0) -> pd.Series:
     for g, part in lab.groupby("grasp"):
         d = []
         for _, sp in part.groupby("subject"):
-            a = sp.index[sp.trial == 1]
-            b = sp.index[sp.trial == 2]
-            if len(a) and len(b):
+            first = sorted(sp.trial.unique())[:2]
+            if len(first) == 2:
+                a, b = sp.index[sp.trial == first[0]], sp.index[sp.trial == first[1]]
                 d.append(float(np.linalg.norm(Y[a[0]] - Y[b[0]])))
-        out[int(g)] = float(np.percentile(d, percentile)) if d else np.nan
+        if not d:
+            raise SpecError(f"manifold: grasp {int(g)} has no subject with two trials' final postures in the "
+                            "artifact, so its trial-to-trial distance (the grasp reach threshold) is undefined")
+        out[int(g)] = float(np.percentile(d, percentile))
     return pd.Series(out, name="threshold")
 
 

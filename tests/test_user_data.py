@@ -291,3 +291,31 @@ def test_score_poses_scores_recorded_poses_on_the_shipped_manifold(glove, tmp_pa
     assert res["ai"] == pytest.approx(fm.ai(Y)) and res["n_poses"] == 450
     assert [g["grasp"] for g in res["grasps"]] == ["Large Diameter", "Small Diameter", "Medium Wrap"]
     assert 0 < res["ai_faithful"] <= res["ai"] and res["manifold_hash"] == fm.content_hash
+
+
+def test_a_subject_split_manifold_has_grasp_reach_and_capability_thresholds(two_trials, tmp_path):
+    """Split by subjects, both trials of a test subject are test poses: the trial-to-trial distances
+    (grasp reach's thresholds, the capability AI's floors and path references) pair the subject's
+    two recorded trials in whichever set they are, instead of the paper split's test = trial 1,
+    training = trial 2 (which left every threshold NaN and no grasp reachable)."""
+    from handopt.capability import capability, human_targets
+    from handopt.kinematics import HandModel
+    from handopt.manifold.frozen import fit_manifold
+    from handopt.reach import grasp_reach, human_finals, trial_thresholds
+    from handopt.hands import get_hand
+
+    p = tmp_path / "d.csv"
+    two_trials.to_csv(p, index=False)
+    fm, _ = fit_manifold(ManifoldConfig(method="exact", max_iter=20, test_subjects=(1, 2)), load_user_dataset(p))
+    _, lab = human_finals(fm)
+    assert set(lab[lab.subject.isin([1, 2])].trial) == {1, 2}          # the recorded trials, both in the test set
+    thr = trial_thresholds(fm)
+    assert sorted(thr.index) == [1, 2] and np.isfinite(thr).all() and (thr > 0).all()
+    spec = get_hand("human")
+    model = HandModel.from_spec(spec)
+    r = grasp_reach(model, spec.actuation, spec.hand_length, fm, n_samples=500, steps=5)
+    assert np.isfinite(r.table.threshold).all()
+    Y, X, t, lt = human_targets(fm)
+    assert len(Y) == int((np.asarray(fm.extras["test_subject"]) <= 2).sum()) and np.isfinite(t).all()
+    c = capability(model, spec.actuation, spec.hand_length, fm, n_samples=500, steps=5)
+    assert 0.0 <= c.ai_capability <= c.ai_human + 1e-9

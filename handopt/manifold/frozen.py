@@ -205,13 +205,17 @@ class FrozenManifold:
 
     # -- human reference sets ----------------------------------------------------------------
     def human_set(self, which: str) -> tuple[np.ndarray, pd.DataFrame]:
-        """Poses and labels of the human 'train' (trial 2) or 'test' (trial 1) set; 'train' is the
-        fitted poses (a subsample when the training set exceeded ``max_fit_poses``: meta ``fit_poses``)."""
+        """Poses and labels (grasp, subject, sample, is_final, phase, trial) of the human 'train' or
+        'test' set (by default trial 2 and trial 1; with a subject split, every trial of the training
+        or test subjects); 'train' is the fitted poses (a subsample when the training set exceeded
+        ``max_fit_poses``: meta ``fit_poses``).  ``trial`` is the recorded trial number (an
+        artifact written before it was stored: 1 for the test set, 2 for the training set)."""
         if which not in ("train", "test"):
             raise HandoptError(f"which: {which!r} not allowed; use 'train' or 'test'")
         Y = self.gp.Y_train.numpy() if which == "train" else self.extras["Y_test"]
         labels = pd.DataFrame({k: self.extras[f"{which}_{k}"]
                                for k in ("grasp", "subject", "sample", "is_final", "phase")})
+        labels["trial"] = self.extras.get(f"{which}_trial", np.full(len(labels), 1 if which == "test" else 2))
         return np.asarray(Y), labels
 
     # -- persistence --------------------------------------------------------------------------
