@@ -314,14 +314,13 @@ def score(hand, *, tips: Sequence[str] | None = None, palm: str | None = None, a
     held = None
     if physics:
         from .physics.grasp import grasp_test as _grasp_test
+        from .physics.model import is_mirrored, mirrored_refusal
 
-        try:
+        if is_mirrored(h):   # a left hand scored as its mirror image cannot be simulated so
+            h.warnings.append(f"physics: {mirrored_refusal(hand)}")
+        else:
             held = _grasp_test(hand, tips=tips, palm=palm, actuation=actuation, hand_length=hl, seed=seed,
                                manifold=fm, **frame_options)
-        except SpecError as e:   # a left hand scored as its mirror image cannot be simulated so
-            if "(mirrored" not in str(((h.frames or {}).get("palm") or {}).get("mode", "")):
-                raise
-            h.warnings.append(f"physics: {e}")
     frames = h.frames if h.frames is not None else {
         "palm": model.palm, "tips": list(model.tip_links), "tip_offsets": model.tip_offsets[:, :3, 3].tolist()}
     warnings = list(h.warnings)

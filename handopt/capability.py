@@ -122,11 +122,12 @@ def human_targets(manifold):
     Yall = np.concatenate([Y1, Y2])
     lall = pd.concat([l1, l2], ignore_index=True)
     trajs = {k: np.asarray(v) for k, v in lall.groupby(["grasp", "subject", "trial"]).groups.items()}
+    trials = lall.groupby(["grasp", "subject"]).trial.unique()   # (grasp, subject) -> its recorded trials
     sample = lall["sample"].to_numpy()
     d_path = np.full(len(Y1), np.nan)
     for (g, s, tr), i in l1.groupby(["grasp", "subject", "trial"]).groups.items():
         i = np.asarray(i)
-        others = sorted(t for (g2, s2, t) in trajs if g2 == g and s2 == s and t != tr)
+        others = sorted(t for t in trials[(g, s)] if t != tr)
         j = trajs[(g, s, others[0])] if others else None
         if j is None or len(j) < 2:
             raise CapabilityError(f"manifold: grasp {g} of subject {s} has no second trial's trajectory (the "
@@ -284,17 +285,17 @@ def study_front_rows(studies, manifold=None, progress=None) -> list[dict]:
     """Rows of :func:`capability_table` for every design on each study's AI-vs-actuators front
     (``source`` ``study:NAME#TRIAL``), their capability AI as recorded with the study, computed and
     recorded (:func:`handopt.study.results.record_front_capability`) where missing."""
-    from .study.results import (completed, front_ai_actuators, ai_key, record_front_capability, trial_capability)
+    from .study.results import (_recorded, ai_key, completed, front_ai_actuators, record_front_capability,
+                                trial_capability)
 
     rows = []
     for st in studies:
         record_front_capability(st, manifold, progress=progress)
         for t in front_ai_actuators(completed(st), ai_key(st)):
-            rec = (st.user_attrs.get("front_capability") or {}).get(str(t.number)) or {}
             rows.append({"hand": f"{st.study_name} #{t.number}", "source": f"study:{st.study_name}#{t.number}",
                          "drives": int(t.user_attrs["n_actuators"]), "joints": int(t.user_attrs["n_joints"]),
                          "ai_capability": float(trial_capability(st, t)),
-                         "fraction_reproduced": t.user_attrs.get("capability_fraction", rec.get("capability_fraction")),
+                         "fraction_reproduced": _recorded(st, t, "capability_fraction", "front_capability"),
                          "seconds": float("nan")})
     return rows
 
@@ -307,14 +308,15 @@ def plot_drives(table, out, title: str | None = None):
     from .figures import subplots
 
     fig, ax = subplots(figsize=(7.0, 4.4))
-    fronts = table[table.source.str.startswith("study:")]
+    is_front = table.source.str.startswith("study:")
+    fronts = table[is_front]
     study_of = fronts.source.map(lambda src: src[len("study:"):].partition("#")[0])
     for k, (name, part) in enumerate(fronts.groupby(study_of, sort=False)):
         part = part.sort_values("drives")
         ax.step(part.drives, part.ai_capability.cummax(), where="post", color=f"C{4 + k}", lw=0.9, alpha=0.8)
         ax.plot(part.drives, part.ai_capability, ".", color=f"C{4 + k}", ms=5,
                 label=f"front of study {name} (best {part.ai_capability.max():.1f})")
-    table = table[~table.source.str.startswith("study:")]
+    table = table[~is_front]
     for i, r in enumerate(table.itertuples(index=False)):
         kind = "C0" if r.source.startswith("results/") else ("C2" if r.source.startswith("gallery:") else "k")
         ax.plot(r.drives, r.ai_capability, "o", color=kind, ms=6)

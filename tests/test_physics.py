@@ -416,6 +416,11 @@ def test_a_mirrored_left_hand_is_refused_by_the_grasp_test():
         load_for_physics(e["file"], list(e["tips"]))
     h, _ = load_for_physics(e["file"], list(e["tips"]), mirror=False)   # the file as it is: allowed
     assert "(mirrored" not in h.frames["palm"]["mode"]
+    from handopt.api import score
+
+    r = score(e["file"], tips=list(e["tips"]), samples=1000, physics=True)   # scored, not simulated
+    assert r.grasps_held is None and "grasps_held" not in r.as_dict()
+    assert any(w.startswith("physics: ") and "the grasp test needs a right hand" in w for w in r.warnings)
 
 
 def test_score_with_physics_reports_the_grasp_test(capsys):

@@ -199,9 +199,7 @@ def simulate(hm: HandMJCF, actuation, obj, u_open, u_grasp, seed: int = 0, frame
     _object_xml(root, obj, HL, pos, R)
     m = mujoco.MjModel.from_xml_string(ET.tostring(root, encoding="unicode"))
     d = mujoco.MjData(m)
-    q_open = actuation.coupling @ u_open + actuation.offsets
-    for k, jn in enumerate(hm.joints):
-        d.qpos[m.joint(jn).qposadr[0]] = q_open[k]
+    hm.set_joints(m, d, actuation.coupling @ u_open + actuation.offsets)
     obj_body = m.body("object").id
     obj_geom = m.geom("object_geom").id
     weld = m.equality("hold").id

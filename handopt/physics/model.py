@@ -189,6 +189,12 @@ class HandMJCF:
         ET.indent(self.root)
         return ET.tostring(self.root, encoding="unicode")
 
+    def set_joints(self, m, d, q) -> None:
+        """Set the driven joints' positions (``q``, in :attr:`joints` order) in MuJoCo data ``d`` of
+        the compiled model ``m``."""
+        for k, jn in enumerate(self.joints):
+            d.qpos[m.joint(jn).qposadr[0]] = q[k]
+
     def ctrl(self, actuation, u) -> np.ndarray:
         """Leader joint angles (the actuators' controls) of actuator values ``u``."""
         u = np.asarray(u, float)
@@ -433,9 +439,7 @@ def _exclude_touching_at_rest(hm: HandMJCF, actuation) -> list[tuple[str, str]]:
     mujoco = require_mujoco()
     m = mujoco.MjModel.from_xml_string(hm.xml())
     d = mujoco.MjData(m)
-    q = actuation.coupling @ open_actuators(actuation) + actuation.offsets
-    for k, jn in enumerate(hm.joints):
-        d.qpos[m.joint(jn).qposadr[0]] = q[k]
+    hm.set_joints(m, d, actuation.coupling @ open_actuators(actuation) + actuation.offsets)
     mujoco.mj_forward(m, d)
     pairs = set()
     for c in d.contact[:d.ncon]:
@@ -452,19 +456,28 @@ def _exclude_touching_at_rest(hm: HandMJCF, actuation) -> list[tuple[str, str]]:
     return sorted(pairs)
 
 
+def is_mirrored(h) -> bool:
+    """Whether a loaded hand (:class:`handopt.api.LoadedHand`) is scored as its mirror image (a left
+    hand as its right twin): a rigid-body simulation cannot reflect a hand, and the grasp objects,
+    posed in the (right) palm frame, would sit on the wrong side of it."""
+    return "(mirrored" in str(((h.frames or {}).get("palm") or {}).get("mode", ""))
+
+
+def mirrored_refusal(hand) -> str:
+    """Why the grasp test refuses a mirrored hand, and what to do instead."""
+    return (f"hand {hand}: a left hand is scored mirrored, but the grasp test needs a right hand; test its right "
+            "twin (or pass --no-mirror / mirror=False to simulate the file as it is, with the objects of a right "
+            "hand)")
+
+
 def load_for_physics(hand, tips=None, palm=None, actuation=None, hand_length=None, **frame_options):
     """(LoadedHand, kind) of any hand :func:`handopt.api.load` reads."""
     from ..api import load
     from ..spec import HandSpec
 
     h = load(hand, tips, palm, actuation, hand_length, **frame_options)
-    if "(mirrored" in str(((h.frames or {}).get("palm") or {}).get("mode", "")):
-        # scoring takes a left hand's mirror image (a reflection of its frames); a rigid-body simulation
-        # cannot reflect a hand, and the grasp objects, posed in the (right) palm frame, would sit on the
-        # wrong side of it
-        raise SpecError(f"hand {hand}: a left hand is scored mirrored, but the grasp test needs a right hand; "
-                        "test its right twin (or pass --no-mirror / mirror=False to simulate the file as it is, "
-                        "with the objects of a right hand)")
+    if is_mirrored(h):
+        raise SpecError(mirrored_refusal(hand))
     nm = hand.name if isinstance(hand, HandSpec) else str(hand)
     return h, hand_kind(h.source, nm)
 
