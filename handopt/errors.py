@@ -24,10 +24,44 @@ _LEADING_FIELD = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)(?=[: ])")
 class HandoptError(ValueError):
     """Bad input to handopt: the message names the parameter or field and what is allowed.
 
-    ``field``: the parameter the error concerns (given, else the quantity's field, else the name
-    the message starts with, by the convention above; None when the message names none), so a
-    caller that exposes the parameter under another name (a command-line flag) shows its own name
-    without reading the text."""
+    The one base of handopt's own input errors (module docstring); a :class:`ValueError` too.
+
+    Parameters
+    ----------
+    *args
+        The message (and any further arguments, as for :class:`ValueError`).  Without them and with a
+        ``quantity``, the message is ``prefix`` followed by the quantity's description in SI.
+    quantity : handopt.units.Quantity, optional
+        The quantity the error concerns (field, value in SI, unit, allowed range).
+    prefix : str, default ""
+        What comes before the quantity's description in the message, e.g. the file it came from.
+    field : str, optional
+        The parameter the error concerns (default: the quantity's field when there is no ``prefix``,
+        else the name the message starts with, ``tips: ...``; None when the message names none).
+
+    Attributes
+    ----------
+    quantity : handopt.units.Quantity or None
+        The quantity, as given.
+    prefix : str
+        The prefix, as given.
+    field : str or None
+        The parameter the error concerns, so a caller that exposes the parameter under another name
+        (a command-line flag) shows its own name without reading the text.
+
+    See Also
+    --------
+    HandoptError.describe : the message with the quantity in another unit, named by another name.
+
+    Examples
+    --------
+    >>> from handopt import HandoptError
+    >>> e = HandoptError("tips: expected five links, got 4")
+    >>> e.field
+    'tips'
+    >>> isinstance(e, ValueError)
+    True
+    """
 
     def __init__(self, *args, quantity=None, prefix: str = "", field: str | None = None):
         self.quantity, self.prefix = quantity, prefix
@@ -42,7 +76,20 @@ class HandoptError(ValueError):
         self.field = field
 
     def describe(self, name: str | None = None, unit: str | None = None) -> str:
-        """The message, its quantity (if any) named ``name`` in ``unit`` (see :mod:`handopt.units`)."""
+        """The message, its quantity (if any) named ``name`` in ``unit`` (see :mod:`handopt.units`).
+
+        Parameters
+        ----------
+        name : str, optional
+            The name the quantity is shown under (default: its field).
+        unit : str, optional
+            The unit its value is shown in (default: SI).
+
+        Returns
+        -------
+        str
+            The message; ``str(self)`` when the error carries no quantity.
+        """
         if self.quantity is None:
             return str(self)
         return self.prefix + self.quantity.describe(name, unit)

@@ -8,8 +8,10 @@ hold: every public name of ``handopt`` with its docstring, every command and opt
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import filecmp
 import importlib.util
+import inspect
 import os
 import re
 import subprocess
@@ -163,6 +165,93 @@ def test_the_pages_show_the_committed_figures_and_the_notebooks(site):
     for nb in sorted(ROOT.glob("notebooks/*.ipynb")):
         page = (site / "notebooks" / nb.stem / "index.html").read_text()
         assert "data:image/png;base64," in page, f"{nb.name}: rendered without its committed figures"
+
+
+def numpy_sections(doc: str) -> dict[str, list[str]]:
+    """The sections of a NumPy-style docstring: {header: its lines}, a header being a line followed by a
+    line of dashes as long as it (``Parameters`` / ``----------``)."""
+    lines = inspect.cleandoc(doc or "").splitlines()
+    heads = [i for i in range(len(lines) - 1)
+             if lines[i].strip() and re.fullmatch(r"-{3,}", lines[i + 1].strip())
+             and len(lines[i + 1].strip()) == len(lines[i].strip())]
+    return {lines[i].strip(): lines[i + 2:(heads[k + 1] if k + 1 < len(heads) else len(lines))]
+            for k, i in enumerate(heads)}
+
+
+def documented_names(section: list[str]) -> set[str]:
+    """The names a Parameters or Attributes section documents: its unindented lines (``name : type``,
+    ``x, y : float``, ``**kwargs``), without the stars."""
+    names = set()
+    for line in section:
+        if line.strip() and not line[0].isspace():
+            names |= {n.strip().lstrip("*") for n in line.split(" : ", 1)[0].split(",")}
+    return names
+
+
+def numpy_docstring_problems(obj) -> list[str]:
+    """What keeps ``obj``'s docstring from the NumPy style of the API reference: a dataclass needs an
+    ``Attributes`` section naming every field; a function or another class a ``Parameters`` section
+    naming every parameter of its signature (``*args``, ``**kwargs`` with or without their stars)."""
+    doc = obj.__doc__ or ""
+    sections = numpy_sections(doc)
+    problems = []
+    first = inspect.cleandoc(doc).splitlines()[:1]
+    if not first or not first[0].strip() or first[0].strip() in sections:
+        problems.append("no one-line summary")
+    if dataclasses.is_dataclass(obj):
+        if "Attributes" not in sections:
+            return problems + ["no 'Attributes' section with a dashes line"]
+        missing = [f.name for f in dataclasses.fields(obj) if f.name not in documented_names(sections["Attributes"])]
+        return problems + [f"field {n!r} missing from 'Attributes'" for n in missing]
+    if "Parameters" not in sections:
+        return problems + ["no 'Parameters' section with a dashes line"]
+    documented = documented_names(sections["Parameters"])
+    params = [n for n in inspect.signature(obj).parameters if n != "self"]
+    return problems + [f"parameter {n!r} missing from 'Parameters'" for n in params if n not in documented]
+
+
+def test_public_api_docstrings_are_numpy_style_with_every_parameter():
+    names = [n for n in handopt.__all__ if n != "__version__"]
+    assert len(names) == 6
+    problems = {n: p for n in names if (p := numpy_docstring_problems(getattr(handopt, n)))}
+    assert not problems, problems
+
+
+def test_the_numpy_docstring_check_finds_a_missing_parameter():
+    def documented(a, b=1, *args, c, **kwargs):
+        """One line.
+
+        Parameters
+        ----------
+        a : int
+            A.
+        b, c : int
+            B and C.
+        *args
+            More.
+        **kwargs
+            Options.
+        """
+
+    def one_missing(a, b):
+        """One line.
+
+        Parameters
+        ----------
+        a : int
+            A; ``b`` is named here but not documented.
+        """
+
+    def no_dashes(a):
+        """One line.
+
+        Parameters
+        a : int
+        """
+
+    assert numpy_docstring_problems(documented) == []
+    assert numpy_docstring_problems(one_missing) == ["parameter 'b' missing from 'Parameters'"]
+    assert numpy_docstring_problems(no_dashes) == ["no 'Parameters' section with a dashes line"]
 
 
 def _hook():

@@ -138,13 +138,22 @@ def cmd_manifold_show(args):
     emit(args, text=f"wrote {args.output}")
 
 
+FIT_HELP = {
+    "build": "fit the frozen human manifold (back-constrained GP-LVM, grid, confidence) and write its .npz artifact",
+    "sweep": "the model selection: fit a manifold per back-constraint width (and centre count), write the table "
+             "and figure, print the selected width",
+}
+
+
 def _add_fit_parser(msub, name: str, fn) -> None:
-    a = msub.add_parser(name)
+    a = msub.add_parser(name, help=FIT_HELP[name])
     a.add_argument("--dataset", help="own human data (CSV/NPZ, format in handopt.human.dataset)")
     a.add_argument("--seed", type=int, default=2013, help="dataset seed")
-    a.add_argument("--method", choices=["exact", "sparse"], default="sparse")
-    a.add_argument("--inducing", type=int, default=200)
-    a.add_argument("--max-iter", type=int, default=200)
+    a.add_argument("--method", choices=["exact", "sparse"], default="sparse",
+                   help="GP likelihood: exact, or sparse (variational bound with inducing points)")
+    a.add_argument("--inducing", type=int, default=200, help="inducing points of the sparse GP")
+    a.add_argument("--max-iter", type=int, default=200,
+                   help="maximum L-BFGS iterations of the fit (0: keep the PCA start)")
     a.add_argument("--clip", action="store_true",
                    help="with --dataset: clip joint angles outside the model's ranges (deg) and report the "
                         "counts per joint (default: refuse them, all listed)")
@@ -172,10 +181,13 @@ def _add_fit_parser(msub, name: str, fn) -> None:
                        help="back constraint on M centres (training poses nearest to k-means centroids; "
                             "default 300, the selected model) or 'all' training poses (the paper's eq. 4)")
     else:
-        a.add_argument("--gammas", type=float, nargs="+")
+        a.add_argument("--gammas", type=float, nargs="+", metavar="GAMMA",
+                       help="back-constraint inverse widths to try (unitless; default: 20 values from 0.25 to 16, "
+                            "evenly spaced on a log scale)")
         a.add_argument("--bc-centres", nargs="+", default=None, metavar="M|all",
                        help="back-constraint centre counts to try at every gamma (default: 300)")
-        a.add_argument("--out", default="results/manifold_sweep.csv")
+        a.add_argument("--out", default="results/manifold_sweep.csv",
+                       help="sweep table (CSV); the figure is written beside it with the suffix .png")
 
 
 def register(sub) -> None:
@@ -200,9 +212,10 @@ def register(sub) -> None:
     c.add_argument("--json-out", help="write the JSON report to this file")
     c.add_argument("--json", action="store_true", help="print the JSON report")
     c.set_defaults(func=cmd_manifold_compare)
-    s = msub.add_parser("show")
-    s.add_argument("-o", "--output", default="results/latent_space.png")
-    s.add_argument("--manifold")
+    s = msub.add_parser("show", help="draw the manifold's latent space as a figure: confidence map, mean grasp "
+                                     "trajectories, projected test set")
+    s.add_argument("-o", "--output", default="results/latent_space.png", help="figure path (PNG)")
+    s.add_argument("--manifold", help="manifold artifact (.npz; default: $HANDOPT_MANIFOLD, else the packaged one)")
     s.set_defaults(func=cmd_manifold_show)
 
 
