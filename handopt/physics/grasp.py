@@ -15,12 +15,19 @@ not scaled to the hand), ``trials`` trials, each from its own seed ``(seed, gras
    ``CLOSE_S``, then each drive a contact stopped by the squeeze angle further in its closing
    direction over ``SQUEEZE_S`` (``handopt.physics.model``: the force limit is reached where the
    contact stalls it; a drive that closed in free space stays where it stopped) and held
-   ``SETTLE_S``.  The hand's digits collide with each other
+   ``SETTLE_S``.  In a power grasp (``STALL_KINDS``) a drive a contact stopped is driven instead
+   toward the end of its closing range, so that it presses at its force limit, as a hand clamps a
+   tool or a handle with its full grip (the power/precision distinction of Napier 1956 and
+   Cutkosky 1989: power grasps clamp, precision grasps moderate the fingertip force); precision
+   and intermediate grasps keep the squeeze angle's force.  The hand's digits collide with each other
    (``self_collision``, :func:`handopt.physics.model.build_hand`).  The candidate whose closed
    contacts still show the type's opposition, with the higher epsilon, is the trial's grasp;
-   none: the trial fails (``no_grasp``).  The object is then released without load for
-   ``RELEASE_S`` (the hand's forces, not in balance while the object was held, settle it:
-   ``settle_mm``); that state is the closed grasp.
+   none: the trial fails (``no_grasp``).  The object is then released gently: for ``RELEASE_S``
+   it hangs on a critically damped spring to its held pose whose stiffness (per unit mass and
+   inertia, rate ``RELEASE_RATE``) falls linearly to zero, so that the hand's forces, not in
+   balance while the object was held, move it quasi-statically into the nearest balance instead
+   of flinging it; then ``RELEASE_S`` with no support and no load (how far it moved from the held
+   pose: ``settle_mm``).  That state is the closed grasp.
 3. **Hold test.**  For each of the six palm-frame directions ``+-x, +-y, +-z`` (a hook grasp, load
    ``hook``: ``+x`` only, the pull of a carried handle toward the fingertips), from a fresh copy of
    the closed state (``mj_copyData``), the object is released and its weight ``LOAD_FACTOR x m x
@@ -46,6 +53,7 @@ from __future__ import annotations
 
 import math
 import multiprocessing
+import os
 import time
 from collections import Counter
 from concurrent.futures import ProcessPoolExecutor
@@ -65,6 +73,8 @@ pd = lazy("pandas")
 
 CLOSE_S, SQUEEZE_S, SETTLE_S = 0.3, 0.1, 0.1    # s: closing ramp, squeeze, settle before release
 RELEASE_S = 0.2                                  # s: released without load, before the hold test
+RELEASE_RATE = 300.0                             # rad/s: the release spring's starting rate (module docstring)
+STALL_KINDS = ("power",)                         # these grasp classes close at the drives' force limit
 HOLD_S = 1.0                                     # s: the weight along each direction
 GRAVITY = 9.81                                   # m/s^2
 LOAD_FACTOR = 1.0                                # the load: this many times the object's weight
@@ -75,7 +85,8 @@ MAX_TURN_DEG = 20.0                              # ... and the object turns at m
 CHECK_EVERY = 5                                  # steps between pose checks
 TRIALS, QUICK_TRIALS = 10, 4
 WORKERS = 1                                      # processes (grasp_test(workers=...))
-CANDIDATES = 16                                  # synthesis candidates per trial
+REPORT_WORKERS = min(2, os.cpu_count() or 1)     # the reports' grasp tests (reproduce, gallery): the same tables
+CANDIDATES = 40                                  # synthesis candidates per trial
 SIMULATE_BEST = 4                                # of them closed in physics
 WILSON_Z = 1.96                                  # 95 % score interval
 HELD_LEVEL = 0.3                                 # a type is held when the interval's lower bound reaches this
@@ -128,22 +139,39 @@ def close_dynamic(scene: Scene, cand, gt, frames=None) -> dict:
     sq = np.array([hm.settings.squeeze_for(hm.slide[k], hm.hand_length) for k in range(len(c0))])
     squeeze = np.array([bool(cand.touched[c]) for c in hm.drive_columns], bool)
     c2 = c1 + np.where(squeeze & (np.abs(c1 - c0) > 1e-9), np.sign(c1 - c0), 0.0) * sq
+    if gt.kind in STALL_KINDS:   # to the end of the closing range: the force limit stalls the drive
+        lo_c, hi_c = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
+        c2 = np.where(squeeze & (np.abs(c1 - c0) > 1e-9), np.where(c1 >= c0, hi_c, lo_c), c2)
     dt = m.opt.timestep
     pose = d.qpos[scene.qadr:scene.qadr + 7].copy()
 
-    def run(seconds, a, b, hold=True):
+    mass = scene.obj.mass
+    inertia = m.body_inertia[scene.body].copy()
+
+    def run(seconds, a, b, hold=True, release=0.0):
         n = max(1, int(round(seconds / dt)))
         for i in range(n):
             if len(a):
                 d.ctrl[:] = a + (i + 1) / n * (b - a)
+            if release:   # a critically damped spring to the held pose, its stiffness falling to zero
+                w2 = release * release * (1 - i / n)
+                c = 2 * math.sqrt(w2)
+                dx = pose[:3] - d.qpos[scene.qadr:scene.qadr + 3]
+                d.xfrc_applied[scene.body, :3] = mass * (w2 * dx - c * d.qvel[scene.vadr:scene.vadr + 3])
+                qe = np.zeros(3)
+                mujoco.mju_subQuat(qe, pose[3:], d.qpos[scene.qadr + 3:scene.qadr + 7])
+                R = d.xmat[scene.body].reshape(3, 3)
+                d.xfrc_applied[scene.body, 3:] = R @ (inertia * (w2 * qe - c * d.qvel[scene.vadr + 3:scene.vadr + 6]))
             mujoco.mj_step(m, d)
             if hold:
                 d.qpos[scene.qadr:scene.qadr + 7] = pose
                 d.qvel[scene.vadr:scene.vadr + 6] = 0.0
+        d.xfrc_applied[:] = 0.0
 
     run(CLOSE_S, c0, c1)
     run(SQUEEZE_S, c1, c2)
     run(SETTLE_S, c2, c2)
+    run(RELEASE_S, c2, c2, hold=False, release=RELEASE_RATE)
     run(RELEASE_S, c2, c2, hold=False)   # released, no load: the object settles in the closed hand
     mujoco.mj_forward(m, d)
     settle = float(np.linalg.norm(d.qpos[scene.qadr:scene.qadr + 3] - pose[:3]))

@@ -24,7 +24,11 @@ frame (equivalently, a palm pose around the object), both drawn from the trial's
    the hand's own actuator space needs no model of which drive flexes what, works the same for one
    drive (SensorHand) and 23 (the human model), and lets a pre-shape drive (a thumb rotation) keep
    its seeded value instead of being driven to a limit; a contact-distance energy through the
-   chain would need per-hand tuning of its weights, which this test must not have.
+   chain would need per-hand tuning of its weights, which this test must not have.  Once the
+   object is pinched, both sides are brought to touch (:meth:`Scene._touch`): the stopped drives
+   close on in fine steps while their parts are clear, and the object is centred between the two
+   sides, as a closing hand centres a free object; without it a rigidly coupled hand (one drive
+   for thumb and fingers) ends touching on one side only, the other a margin away.
 4. **Ranking.**  The contacts of the kinematically closed hand give the Ferrari-Canny epsilon
    (:func:`handopt.physics.quality.epsilon`, friction ``MU``); a candidate whose contacts do not
    show the grasp type's opposition (:func:`opposition_ok`) ranks below every one that does.  The
@@ -52,6 +56,9 @@ STANDOFF_STEP_HL = 0.02    # the standoff search's step (3.7 mm at 185 mm) ...
 STANDOFF_STEPS = 12        # ... and its most steps (0.24 x hand length)
 CONTACT_MARGIN = 0.0015    # m: a drive stops when a part it moves comes this near the object
 CLOSE_T = 2.0              # closing: the line open -> u* continued to this multiple (clipped to the ranges)
+TOUCH = 0.0002             # m: the closing ends with both sides of the grasp this near the object ...
+TOUCH_SPLIT = 8            # ... closing on in steps of this fraction of a closing step ...
+TOUCH_STEPS = 80           # ... at most this many
 CLOSE_STEPS = 40           # kinematic closing steps from the start to CLOSE_T
 MAX_PUSH_HL = 0.25         # the kinematic closing pushes a one-sided touched object at most this x hand length
 MU = FRICTION[0]           # friction coefficient of the quality's cones: the simulation's
@@ -336,6 +343,7 @@ class Scene:
         active[cols] = np.abs(step[cols]) > 1e-12
         pos = cand.pos.copy()
         pushed = 0.0
+        cs = []
         for _ in range(CLOSE_STEPS):
             if not active.any():
                 break
@@ -360,8 +368,12 @@ class Scene:
             for a, c in enumerate(cols):
                 if active[c] and touch & self.drive_geoms[a]:
                     active[c] = False
+        stopped = ~active & (np.abs(step) > 1e-12) & (np.abs(u - goal) > 1e-9)
+        if cs and opposed(cs, gt):
+            u, pos = self._touch(cand, gt, u, pos, step, goal, stopped)
+            pushed += float(np.linalg.norm(pos - cand.pos)) > 0
         cand.u_closed = u
-        cand.touched = ~active & (np.abs(step) > 1e-12) & (np.abs(u - goal) > 1e-9)
+        cand.touched = stopped
         if pushed > 0:   # the start, again, at the pushed pose
             cand.pos = pos
             self.set_object(pos, cand.R)
@@ -381,6 +393,51 @@ class Scene:
         self.set_hand(u)
         self.forward(CONTACT_MARGIN)
         self.rank(cand, gt=None, contacts=self.contacts(CONTACT_MARGIN))
+
+    def _touch(self, cand: Candidate, gt: GraspType, u, pos, step, goal, stopped):
+        """Both sides of the grasp brought to touch (module docstring, step 3): the drives a contact
+        stopped close on in steps of ``1 / TOUCH_SPLIT`` of a closing step, each while its own parts
+        are more than ``TOUCH`` from the object, and the object is centred between the two sides
+        (moved along the opposition by half the difference of their gaps), as a closing hand
+        centres a free object, until both sides are within ``TOUCH``; a step that would push a part
+        more than ``TOUCH`` into the object is not taken."""
+        cols = self.hm.drive_columns
+        a_set = set(gt.vf1) | ({-1, 0} if gt.opposition == "palm" else set())
+        b_set = set(gt.vf2) - a_set
+        fine = step / TOUCH_SPLIT
+        for _ in range(TOUCH_STEPS):
+            self.set_object(pos, cand.R)
+            self.set_hand(u)
+            self.forward(CONTACT_MARGIN)
+            cs = self.contacts(CONTACT_MARGIN)
+            A = [c for c in cs if c.digit in a_set]
+            B = [c for c in cs if c.digit in b_set]
+            if not A or not B:
+                break
+            dA, dB = min(c.dist for c in A), min(c.dist for c in B)
+            if max(dA, dB) <= TOUCH:
+                break
+            nA = _unit(np.sum([c.normal for c in A], 0))
+            new_pos = pos + 0.5 * (dB - dA) * nA
+            near = {}
+            for c in cs:
+                near[c.geom] = min(near.get(c.geom, np.inf), c.dist)
+            move = np.zeros(len(u), bool)
+            for a, c in enumerate(cols):
+                if stopped[c]:
+                    mine = [near[g] for g in self.drive_geoms[a] if g in near]
+                    move[c] = not mine or min(mine) > TOUCH
+            new_u = np.clip(u + np.where(move, fine, 0.0), np.minimum(goal, u), np.maximum(goal, u))
+            self.set_object(new_pos, cand.R)
+            self.set_hand(new_u)
+            self.forward(CONTACT_MARGIN)
+            cs2 = self.contacts(CONTACT_MARGIN)
+            if cs2 and min(c.dist for c in cs2) < -TOUCH:
+                break
+            if np.allclose(new_u, u) and np.allclose(new_pos, pos):
+                break
+            u, pos = new_u, new_pos
+        return u, pos
 
     def rank(self, cand: Candidate, gt: GraspType | None, contacts) -> None:
         cand.contacts = contacts

@@ -13,7 +13,7 @@ from handopt.manifold.frozen import FrozenManifold, load_default
 from handopt.measures.capability import capability
 from handopt.measures.evaluate import score_model
 from handopt.measures.reach import grasp_reach
-from handopt.physics.grasp import grasp_test
+from handopt.physics.grasp import REPORT_WORKERS, grasp_test
 from handopt.reports.render import render_hand
 
 pd = lazy("pandas")
@@ -48,7 +48,8 @@ def run_gallery(samples: int = 20000, seed: int = 0, output: str | Path = "resul
         held = None
         if physics:
             try:
-                held = grasp_test(e["file"], tips=list(e["tips"]), manifold=fm, seed=seed).n_held
+                held = grasp_test(e["file"], tips=list(e["tips"]), manifold=fm, seed=seed,
+                                  workers=REPORT_WORKERS).n_held
             except SpecError as err:   # e.g. a joint moved by several drives: no MJCF model
                 # the file named relative to the checkout (or package), as any machine writes it
                 notes.append(f"grasps_held: none, {str(err).replace(e['file'], portable_path(e['file']))}")

@@ -15,7 +15,7 @@ from handopt.hands.reference import get_hand
 from handopt.manifold.sweep import RANDOM_SEEDS, random_hand_poses
 from handopt.measures.capability import capability_spec
 from handopt.measures.evaluate import score_spec, sweep_hand_length
-from handopt.physics.grasp import grasp_test
+from handopt.physics.grasp import REPORT_WORKERS, grasp_test
 from handopt.progress import resolve as resolve_progress
 from handopt.reports.plots import plot_projection
 
@@ -89,7 +89,7 @@ def held_of(fm, name: str, rows=()) -> float:
         return float("nan")
     if name == "frh4-random":
         return next(r["grasps_held"] for r in rows if r["hand"] == "frh4")
-    return float(grasp_test(name, manifold=fm, seed=0).n_held)
+    return float(grasp_test(name, manifold=fm, seed=0, workers=REPORT_WORKERS).n_held)
 
 
 def capability_of(fm, name: str, hand_length: float | None = None) -> tuple[float, float]:

@@ -103,7 +103,7 @@ def run_part(args: list[str], timeout: float = 600) -> dict:
 TARGETS = {
     "projection_poses_per_s": 500_000, "projection_max_dev": 1e-4, "million_seconds": 3.0,
     "million_peak_gib": 2.0, "designs_per_min": 200, "fit_speedup_vs_gpy": 3.0,
-    "physics_seconds": 60.0,
+    "physics_seconds": 120.0,   # every grasp type and object of one hand on 2 cores
     "memory_peak_ratio": 1.5,   # peak RSS of a 10x larger scoring over the smaller one
 }
 

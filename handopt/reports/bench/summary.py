@@ -70,9 +70,10 @@ def summary(res: dict) -> str:
         L.append(f"fit (exact, N={f['n_train']}): handopt {f['handopt_seconds_to_target']:.1f} s to NLL "
                  f"{f['target_nll']:.1f}{g}")
     for hand, h in (res.get("physics", {}).get("hands") or {}).items():
-        L.append(f"physics: grasp test of {hand}, {res['physics']['n_grasps']} grasps x {h['repeats']} runs: "
-                 f"{h['seconds']:.1f} s (reach {h['timings']['reach']:.1f} s, MuJoCo {h['timings']['physics']:.1f} s), "
-                 f"{h['grasps_held']} held")
+        L.append(f"physics: grasp test of {hand}, {res['physics']['n_grasps']} grasp types x {h['repeats']} trials "
+                 f"on {h.get('workers', 1)} processes: {h['seconds']:.1f} s, {h['grasps_held']} held; the study "
+                 f"trials' subset ({h.get('quick_trials', '?')} trials): {h.get('quick_seconds', float('nan')):.1f} s, "
+                 f"{h.get('quick_grasps_held', '?')} held")
     mem = res.get("memory", {})
     if "peak_ratio" in mem:
         a, b = (mem[str(n)] for n in mem["sizes"])
