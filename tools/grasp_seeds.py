@@ -16,20 +16,20 @@ from pathlib import Path
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser()
-    p.add_argument("--hands", nargs="+", default=["human", "michelangelo", "frh4"])
-    p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2, 3, 4])
+    p.add_argument("--hands", nargs="+", default=["michelangelo", "sensorhand", "frh4"])
+    p.add_argument("--seeds", nargs="+", type=int, default=list(range(10)))
     p.add_argument("-o", "--output", default="results/grasps_held_seeds.png", help="PNG (the JSON goes beside it)")
     p.add_argument("--from-json", help="plot these recorded runs instead of running")
     a = p.parse_args(argv)
     if a.from_json:
         runs = json.loads(Path(a.from_json).read_text())
     else:
-        from handopt.physics.grasp import grasp_test
+        from handopt.physics.grasp import REPORT_WORKERS, grasp_test
 
         runs = {}
         for h in a.hands:
             for s in a.seeds:
-                r = grasp_test(h, seed=s)
+                r = grasp_test(h, seed=s, workers=REPORT_WORKERS)
                 runs.setdefault(h, []).append({"seed": s, "held": r.n_held, "marginal": r.n_marginal,
                                                "by_class": r.by_class(),
                                                "held_ids": [int(g) for g in r.table.grasp[r.table.held]],

@@ -344,10 +344,13 @@ class Scene:
         pos = cand.pos.copy()
         pushed = 0.0
         cs = []
-        for _ in range(CLOSE_STEPS):
+        h = step.copy()
+        lo_g, hi_g = np.minimum(u, goal), np.maximum(u, goal)
+        for _ in range(CLOSE_STEPS * 3):
             if not active.any():
                 break
-            u = u + np.where(active, step, 0.0)
+            prev = u
+            u = np.clip(u + np.where(active, h, 0.0), lo_g, hi_g)
             self.set_hand(u)
             for _push in range(4):
                 self.set_object(pos, cand.R)
@@ -364,10 +367,21 @@ class Scene:
                 delta = CONTACT_MARGIN - min(c.dist for c in cs) + 1e-4
                 pos = pos + delta * nbar
                 pushed += delta
+            deep = {c.geom for c in cs if c.dist < -TOUCH}
+            if deep:   # a part went into the object: that drive's step back, and a quarter of it from there
+                for a, c in enumerate(cols):
+                    if active[c] and deep & self.drive_geoms[a]:
+                        u[c], h[c] = prev[c], h[c] / 4
+                        active[c] = abs(h[c]) >= abs(step[c]) / TOUCH_SPLIT ** 2
+                continue
             touch = {c.geom for c in cs} if cs and opposed(cs, gt) else set()
             for a, c in enumerate(cols):
-                if active[c] and touch & self.drive_geoms[a]:
+                if active[c] and (touch & self.drive_geoms[a] or abs(u[c] - goal[c]) < 1e-12):
                     active[c] = False
+        self.set_hand(u)
+        self.set_object(pos, cand.R)
+        self.forward(CONTACT_MARGIN)
+        cs = self.contacts(CONTACT_MARGIN)
         stopped = ~active & (np.abs(step) > 1e-12) & (np.abs(u - goal) > 1e-9)
         if cs and opposed(cs, gt):
             u, pos = self._touch(cand, gt, u, pos, step, goal, stopped)
