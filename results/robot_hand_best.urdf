@@ -1,16 +1,22 @@
 <?xml version="1.0"?>
 <robot name="faithful_hand-refined-195">
+  <link name="wrist_mount" />
+  <joint name="wrist_mount_joint" type="fixed">
+    <parent link="wrist_mount" />
+    <child link="palm" />
+    <origin xyz="0.06434028643459595 -0.0003510633004367371 0.012323583260028451" rpy="0.0 0.0 0.0" />
+  </joint>
   <link name="palm">
     <visual>
-      <origin xyz="-0.014746903407670955 0.00862383885899073 -0.01852" rpy="0.0 2.3965233741399166 2.6124321955369583" />
+      <origin xyz="-0.014746903407670424 0.008623838858990936 -0.01852" rpy="0.0 2.3965233741399263 2.612432195536932" />
       <geometry>
-        <cylinder radius="0.008334" length="0.05039175157825001" />
+        <cylinder radius="0.008334" length="0.05039175157824953" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="-0.014746903407670955 0.00862383885899073 -0.01852" rpy="0.0 2.3965233741399166 2.6124321955369583" />
+      <origin xyz="-0.014746903407670424 0.008623838858990936 -0.01852" rpy="0.0 2.3965233741399263 2.612432195536932" />
       <geometry>
-        <cylinder radius="0.008334" length="0.05039175157825001" />
+        <cylinder radius="0.008334" length="0.05039175157824953" />
       </geometry>
     </collision>
     <visual>
@@ -74,15 +80,15 @@
   </link>
   <link name="thumb_l1">
     <visual>
-      <origin xyz="0.02358900467222284 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.023589004672223652 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04717800934444568" />
+        <cylinder radius="0.008334" length="0.047178009344447304" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.02358900467222284 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.023589004672223652 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04717800934444568" />
+        <cylinder radius="0.008334" length="0.047178009344447304" />
       </geometry>
     </collision>
     <inertial>
@@ -116,15 +122,15 @@
   </link>
   <link name="index_l1">
     <visual>
-      <origin xyz="0.02154771341334791 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.021547713413349042 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04309542682669582" />
+        <cylinder radius="0.008334" length="0.043095426826698084" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.02154771341334791 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.021547713413349042 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.04309542682669582" />
+        <cylinder radius="0.008334" length="0.043095426826698084" />
       </geometry>
     </collision>
     <inertial>
@@ -134,15 +140,15 @@
   </link>
   <link name="index_l2">
     <visual>
-      <origin xyz="0.011793664834954563 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.01179366483495435 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.023587329669909125" />
+        <cylinder radius="0.008334" length="0.0235873296699087" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.011793664834954563 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.01179366483495435 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.023587329669909125" />
+        <cylinder radius="0.008334" length="0.0235873296699087" />
       </geometry>
     </collision>
     <inertial>
@@ -152,15 +158,15 @@
   </link>
   <link name="index_l3">
     <visual>
-      <origin xyz="0.00656650233450959 0.0 0.003241" rpy="0.0 1.1123094335770132 0.0" />
+      <origin xyz="0.006566502334509425 0.0 0.003241" rpy="0.0 1.112309433577003 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.014645550028472116" />
+        <cylinder radius="0.008334" length="0.014645550028471819" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.00656650233450959 0.0 0.003241" rpy="0.0 1.1123094335770132 0.0" />
+      <origin xyz="0.006566502334509425 0.0 0.003241" rpy="0.0 1.112309433577003 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.014645550028472116" />
+        <cylinder radius="0.008334" length="0.014645550028471819" />
       </geometry>
     </collision>
     <inertial>
@@ -176,15 +182,15 @@
   </link>
   <link name="middle_l1">
     <visual>
-      <origin xyz="0.022098165775838872 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.0220981657758397 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.044196331551677744" />
+        <cylinder radius="0.008334" length="0.0441963315516794" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.022098165775838872 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.0220981657758397 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.044196331551677744" />
+        <cylinder radius="0.008334" length="0.0441963315516794" />
       </geometry>
     </collision>
     <inertial>
@@ -194,15 +200,15 @@
   </link>
   <link name="middle_l2">
     <visual>
-      <origin xyz="0.013540626573409813 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013540626573409872 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.027081253146819625" />
+        <cylinder radius="0.008334" length="0.027081253146819743" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.013540626573409813 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.013540626573409872 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.027081253146819625" />
+        <cylinder radius="0.008334" length="0.027081253146819743" />
       </geometry>
     </collision>
     <inertial>
@@ -212,15 +218,15 @@
   </link>
   <link name="middle_l3">
     <visual>
-      <origin xyz="0.008448398490398974 0.0 0.003241" rpy="0.0 1.204487277628748 0.0" />
+      <origin xyz="0.008448398490398776 0.0 0.003241" rpy="0.0 1.2044872776287403 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.018097460380127998" />
+        <cylinder radius="0.008334" length="0.01809746038012763" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.008448398490398974 0.0 0.003241" rpy="0.0 1.204487277628748 0.0" />
+      <origin xyz="0.008448398490398776 0.0 0.003241" rpy="0.0 1.2044872776287403 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.018097460380127998" />
+        <cylinder radius="0.008334" length="0.01809746038012763" />
       </geometry>
     </collision>
     <inertial>
@@ -236,15 +242,15 @@
   </link>
   <link name="ring_l1">
     <visual>
-      <origin xyz="0.01968315935772964 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.019683159357728963 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03936631871545928" />
+        <cylinder radius="0.008334" length="0.039366318715457926" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.01968315935772964 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.019683159357728963 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03936631871545928" />
+        <cylinder radius="0.008334" length="0.039366318715457926" />
       </geometry>
     </collision>
     <inertial>
@@ -254,15 +260,15 @@
   </link>
   <link name="ring_l2">
     <visual>
-      <origin xyz="0.016901711479313283 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.016901711479313165 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03380342295862657" />
+        <cylinder radius="0.008334" length="0.03380342295862633" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.016901711479313283 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.016901711479313165 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03380342295862657" />
+        <cylinder radius="0.008334" length="0.03380342295862633" />
       </geometry>
     </collision>
     <inertial>
@@ -272,15 +278,15 @@
   </link>
   <link name="ring_l3">
     <visual>
-      <origin xyz="0.008141174145984897 0.0 0.003241" rpy="0.0 1.1919291044377573 0.0" />
+      <origin xyz="0.008141174145985102 0.0 0.003241" rpy="0.0 1.1919291044377658 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.017525158769637773" />
+        <cylinder radius="0.008334" length="0.01752515876963815" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.008141174145984897 0.0 0.003241" rpy="0.0 1.1919291044377573 0.0" />
+      <origin xyz="0.008141174145985102 0.0 0.003241" rpy="0.0 1.1919291044377658 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.017525158769637773" />
+        <cylinder radius="0.008334" length="0.01752515876963815" />
       </geometry>
     </collision>
     <inertial>
@@ -296,15 +302,15 @@
   </link>
   <link name="little_l1">
     <visual>
-      <origin xyz="0.01747208856989489 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.017472088569894993 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03494417713978978" />
+        <cylinder radius="0.008334" length="0.034944177139789985" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.01747208856989489 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.017472088569894993 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.03494417713978978" />
+        <cylinder radius="0.008334" length="0.034944177139789985" />
       </geometry>
     </collision>
     <inertial>
@@ -314,15 +320,15 @@
   </link>
   <link name="little_l2">
     <visual>
-      <origin xyz="0.011295288059264096 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.011295288059264153 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.022590576118528192" />
+        <cylinder radius="0.008334" length="0.022590576118528306" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.011295288059264096 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
+      <origin xyz="0.011295288059264153 0.0 0.0" rpy="0.0 1.5707963267948966 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.022590576118528192" />
+        <cylinder radius="0.008334" length="0.022590576118528306" />
       </geometry>
     </collision>
     <inertial>
@@ -332,15 +338,15 @@
   </link>
   <link name="little_l3">
     <visual>
-      <origin xyz="0.006911125822112077 0.0 0.003241" rpy="0.0 1.1322925411658253 0.0" />
+      <origin xyz="0.006911125822112052 0.0 0.003241" rpy="0.0 1.132292541165824 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.015266661865524412" />
+        <cylinder radius="0.008334" length="0.015266661865524367" />
       </geometry>
     </visual>
     <collision>
-      <origin xyz="0.006911125822112077 0.0 0.003241" rpy="0.0 1.1322925411658253 0.0" />
+      <origin xyz="0.006911125822112052 0.0 0.003241" rpy="0.0 1.132292541165824 0.0" />
       <geometry>
-        <cylinder radius="0.008334" length="0.015266661865524412" />
+        <cylinder radius="0.008334" length="0.015266661865524367" />
       </geometry>
     </collision>
     <inertial>
@@ -430,180 +436,180 @@
     <parent link="thumb_base" />
     <child link="thumb_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="-0.35346117094139035 4.328650916162491e-17 0.9354491972505729" />
-    <limit lower="-0.19198837062892232" upper="0.37139131419774035" effort="1.0" velocity="1.0" />
+    <axis xyz="-0.35346117094141155 4.328650916162751e-17 0.935449197250565" />
+    <limit lower="-0.19198837062898877" upper="0.37139131419762916" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="thumb_j1" type="revolute">
     <parent link="thumb_l0" />
     <child link="thumb_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.998664197342547 0.05167031010325514" />
-    <limit lower="-0.015161635785435695" upper="0.6361794355878784" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.156131626531253" offset="0.20680219142486528" />
+    <axis xyz="0.0 0.9986641973425481 0.05167031010323197" />
+    <limit lower="-0.015161635785484495" upper="0.6361794355878532" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="1.1561316265313863" offset="0.20680219142491893" />
   </joint>
   <joint name="thumb_j2" type="revolute">
     <parent link="thumb_l1" />
     <child link="thumb_l2" />
-    <origin xyz="0.04717800934444568 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9881464721634556 0.1535140044130079" />
-    <limit lower="0.06431752559557702" upper="0.758608545417398" effort="1.0" velocity="1.0" />
-    <mimic joint="thumb_j0" multiplier="1.2323678657945154" offset="0.3009178241649084" />
+    <origin xyz="0.047178009344447304 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9881464721634551 0.15351400441301152" />
+    <limit lower="0.06431752559552383" upper="0.7586085454173662" effort="1.0" velocity="1.0" />
+    <mimic joint="thumb_j0" multiplier="1.232367865794651" offset="0.3009178241649632" />
   </joint>
   <joint name="index_j0" type="revolute">
     <parent link="index_base" />
     <child link="index_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.06642175703332934" upper="0.2146066613828813" effort="1.0" velocity="1.0" />
+    <limit lower="-0.0664217570333262" upper="0.21460666138283596" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="index_j1" type="revolute">
     <parent link="index_l0" />
     <child link="index_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9925519387084023 -0.12182220227114589" />
-    <limit lower="0.15192146654724517" upper="1.3472671133390968" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="4.253468932175794" offset="0.4344443465090405" />
+    <axis xyz="0.0 0.9925519387084006 -0.12182220227115971" />
+    <limit lower="0.15192146654721608" upper="1.3472671133387766" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.253468932175491" offset="0.434444346508978" />
   </joint>
   <joint name="index_j2" type="revolute">
     <parent link="index_l1" />
     <child link="index_l2" />
-    <origin xyz="0.04309542682669582 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9999344691036831 -0.011448034693147011" />
-    <limit lower="0.05823421250763025" upper="1.040421174597905" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.494973809501463" offset="0.2903765137201859" />
+    <origin xyz="0.043095426826698084 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9999344691036834 -0.011448034693113094" />
+    <limit lower="0.058234212507606006" upper="1.0404211745976366" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="3.494973809501197" offset="0.290376513720133" />
   </joint>
   <joint name="index_j3" type="revolute">
     <parent link="index_l2" />
     <child link="index_l3" />
-    <origin xyz="0.023587329669909125 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9865076250062047 0.1637153193950324" />
-    <limit lower="0.04687637330951857" upper="1.0360654395561812" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="3.519889809797268" offset="0.2806736390399645" />
+    <origin xyz="0.0235873296699087 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9865076250061894 0.16371531939512446" />
+    <limit lower="0.04687637330949228" upper="1.0360654395559046" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="3.519889809796984" offset="0.28067363903990833" />
   </joint>
   <joint name="middle_j0" type="revolute">
     <parent link="middle_base" />
     <child link="middle_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.07142720520152691" upper="0.20901049984868758" effort="1.0" velocity="1.0" />
+    <limit lower="-0.07142720520152329" upper="0.20901049984867787" effort="1.0" velocity="1.0" />
   </joint>
   <joint name="middle_j1" type="revolute">
     <parent link="middle_l0" />
     <child link="middle_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9891884220282968 -0.14665014737520068" />
-    <limit lower="-0.04257020447695299" upper="1.2642621549185458" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.659973804740345" offset="0.2902787007079758" />
+    <axis xyz="0.0 0.9891884220282945 -0.14665014737521692" />
+    <limit lower="-0.042570204476964836" upper="1.264262154918404" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.659973804740104" offset="0.29027870070792977" />
   </joint>
   <joint name="middle_j2" type="revolute">
     <parent link="middle_l1" />
     <child link="middle_l2" />
-    <origin xyz="0.044196331551677744 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9988002076083722 0.048970861555343505" />
-    <limit lower="-0.04158070463726027" upper="1.2163253786907302" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.4855098322201465" offset="0.2788067265821947" />
+    <origin xyz="0.0441963315516794 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9988002076083715 0.0489708615553585" />
+    <limit lower="-0.041580704637263745" upper="1.216325378690598" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.4855098322199005" offset="0.2788067265821574" />
   </joint>
   <joint name="middle_j3" type="revolute">
     <parent link="middle_l2" />
     <child link="middle_l3" />
-    <origin xyz="0.027081253146819625 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9986178450577551 0.05255853434224998" />
-    <limit lower="-0.08534974394940158" upper="1.0667308088406962" effort="1.0" velocity="1.0" />
-    <mimic joint="index_j0" multiplier="4.099516195845488" offset="0.18694732476524595" />
+    <origin xyz="0.027081253146819743 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9986178450577553 0.05255853434224552" />
+    <limit lower="-0.0853497439494278" upper="1.0667308088403986" effort="1.0" velocity="1.0" />
+    <mimic joint="index_j0" multiplier="4.099516195845229" offset="0.18694732476518972" />
   </joint>
   <joint name="ring_j0" type="revolute">
     <parent link="ring_base" />
     <child link="ring_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.10945552758711856" upper="0.13632336993142086" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="0.8764117416897663" offset="-0.04685588627241602" />
+    <limit lower="-0.10945552758709862" upper="0.13632336993145555" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="0.8764117416898604" offset="-0.04685588627239254" />
   </joint>
   <joint name="ring_j1" type="revolute">
     <parent link="ring_l0" />
     <child link="ring_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.99182689731497 -0.12759077459816634" />
-    <limit lower="0.055846554179503384" upper="1.2312008902729612" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.191142328322084" offset="0.3552081372933702" />
+    <axis xyz="0.0 0.9918268973149764 -0.1275907745981163" />
+    <limit lower="0.05584655417943164" upper="1.2312008902727927" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.191142328321938" offset="0.3552081372932728" />
   </joint>
   <joint name="ring_j2" type="revolute">
     <parent link="ring_l1" />
     <child link="ring_l2" />
-    <origin xyz="0.03936631871545928 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9998478648551555 0.017442681691379303" />
-    <limit lower="0.06630742968217132" upper="1.2815388713660496" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.333338277270106" offset="0.3758256720203743" />
+    <origin xyz="0.039366318715457926 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9998478648551551 0.0174426816914014" />
+    <limit lower="0.06630742968212941" upper="1.2815388713659293" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.333338277270031" offset="0.37582567202031136" />
   </joint>
   <joint name="ring_j3" type="revolute">
     <parent link="ring_l2" />
     <child link="ring_l3" />
-    <origin xyz="0.03380342295862657 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9938700565236144 0.11055456004049553" />
-    <limit lower="0.05946820336116378" upper="1.0254479909775922" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="3.444543191663412" offset="0.30550229673762874" />
+    <origin xyz="0.03380342295862633 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9938700565236154 0.11055456004048717" />
+    <limit lower="0.05946820336113948" upper="1.025447990977433" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="3.4445431916630946" offset="0.30550229673756935" />
   </joint>
   <joint name="little_j0" type="revolute">
     <parent link="little_base" />
     <child link="little_l0" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
     <axis xyz="6.123233995736766e-17 0.0 1.0" />
-    <limit lower="-0.15014008663604345" upper="0.10641933868513315" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="0.9148535332480977" offset="-0.08479465558738965" />
+    <limit lower="-0.1501400866360435" upper="0.10641933868512005" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="0.9148535332480945" offset="-0.08479465558739324" />
   </joint>
   <joint name="little_j1" type="revolute">
     <parent link="little_l0" />
     <child link="little_l1" />
     <origin xyz="0.0 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9977829858958185 -0.06655158192578874" />
-    <limit lower="0.17453292519943295" upper="1.5177479795006683" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="4.789709194278004" offset="0.516648466674768" />
+    <axis xyz="0.0 0.9977829858958186 -0.06655158192578672" />
+    <limit lower="0.17453292519943295" upper="1.5177479795005824" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="4.789709194277925" offset="0.5166484666747451" />
   </joint>
   <joint name="little_j2" type="revolute">
     <parent link="little_l1" />
     <child link="little_l2" />
-    <origin xyz="0.03494417713978978 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9990866109796456 0.0427310631883467" />
-    <limit lower="0.1405953317135604" upper="1.2192515255636212" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="3.8463308407723535" offset="0.4153279939503688" />
+    <origin xyz="0.034944177139789985 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.9990866109796447 0.04273106318836807" />
+    <limit lower="0.14059533171356925" upper="1.2192515255635377" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="3.8463308407722065" offset="0.41532799395035325" />
   </joint>
   <joint name="little_j3" type="revolute">
     <parent link="little_l2" />
     <child link="little_l3" />
-    <origin xyz="0.022590576118528192 0.0 0.0" rpy="0.0 0.0 0.0" />
-    <axis xyz="0.0 0.9979918282391791 0.06334280359931031" />
-    <limit lower="-0.02434122964602022" upper="1.0734441757121604" effort="1.0" velocity="1.0" />
-    <mimic joint="middle_j0" multiplier="3.9145428221273377" offset="0.25526362378023343" />
+    <origin xyz="0.022590576118528306 0.0 0.0" rpy="0.0 0.0 0.0" />
+    <axis xyz="0.0 0.997991828239179 0.06334280359931212" />
+    <limit lower="-0.024341229646016434" upper="1.073444175712097" effort="1.0" velocity="1.0" />
+    <mimic joint="middle_j0" multiplier="3.914542822127284" offset="0.25526362378021916" />
   </joint>
   <joint name="thumb_base" type="fixed">
     <parent link="palm" />
     <child link="thumb_base" />
-    <origin xyz="-0.02949380681534191 0.01724767771798146 -0.03704" rpy="-1.2809503635904094 0.2846656712565812 0.5565214894576336" />
+    <origin xyz="-0.029493806815340848 0.01724767771798187 -0.03704" rpy="-1.280950363590397 0.2846656712564732 0.5565214894577334" />
   </joint>
   <joint name="thumb_f3" type="fixed">
     <parent link="thumb_l2" />
     <child link="thumb_l3" />
-    <origin xyz="0.027224399999999996 0.0 0.0" rpy="0.0 0.31459825603436564 0.0" />
+    <origin xyz="0.027224399999999996 0.0 0.0" rpy="0.0 0.31459825603429675 0.0" />
   </joint>
   <joint name="index_base" type="fixed">
     <parent link="palm" />
     <child link="index_base" />
-    <origin xyz="0.033798999999999996 0.0203561 -0.011111999999999999" rpy="0.0 0.0 0.19262320818849535" />
+    <origin xyz="0.033798999999999996 0.0203561 -0.011111999999999999" rpy="0.0 0.0 0.1926232081884975" />
   </joint>
   <joint name="middle_base" type="fixed">
     <parent link="palm" />
     <child link="middle_base" />
-    <origin xyz="0.03361379999999999 0.0 -0.011111999999999999" rpy="0.0 0.0 0.022404276313856043" />
+    <origin xyz="0.03361379999999999 0.0 -0.011111999999999999" rpy="0.0 0.0 0.02240427631385843" />
   </joint>
   <joint name="ring_base" type="fixed">
     <parent link="palm" />
     <child link="ring_base" />
-    <origin xyz="0.02676139999999999 -0.0167066 -0.011111999999999999" rpy="0.0 0.0 -0.0355448666032633" />
+    <origin xyz="0.02676139999999999 -0.0167066 -0.011111999999999999" rpy="0.0 0.0 -0.03554486660324997" />
   </joint>
   <joint name="little_base" type="fixed">
     <parent link="palm" />
     <child link="little_base" />
-    <origin xyz="0.019168199999999993 -0.0326022 -0.011111999999999999" rpy="0.0 0.0 -0.2173315523010817" />
+    <origin xyz="0.019168199999999993 -0.0326022 -0.011111999999999999" rpy="0.0 0.0 -0.21733155230108173" />
   </joint>
   <joint name="thumb_tip_joint" type="fixed">
     <parent link="thumb_l3" />
@@ -613,21 +619,21 @@
   <joint name="index_tip_joint" type="fixed">
     <parent link="index_l3" />
     <child link="index_tip" />
-    <origin xyz="0.01313300466901918 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.01313300466901885 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="middle_tip_joint" type="fixed">
     <parent link="middle_l3" />
     <child link="middle_tip" />
-    <origin xyz="0.01689679698079795 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.016896796980797553 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="ring_tip_joint" type="fixed">
     <parent link="ring_l3" />
     <child link="ring_tip" />
-    <origin xyz="0.016282348291969794 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.016282348291970204 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
   <joint name="little_tip_joint" type="fixed">
     <parent link="little_l3" />
     <child link="little_tip" />
-    <origin xyz="0.013822251644224154 0.0 0.006482" rpy="0.0 0.0 0.0" />
+    <origin xyz="0.013822251644224104 0.0 0.006482" rpy="0.0 0.0 0.0" />
   </joint>
 </robot>

@@ -1,5 +1,11 @@
 <?xml version="1.0"?>
 <robot name="two_drives-refined-0">
+  <link name="wrist_mount" />
+  <joint name="wrist_mount_joint" type="fixed">
+    <parent link="wrist_mount" />
+    <child link="palm" />
+    <origin xyz="0.06357865434478119 -0.00040826205676974554 0.01223163799461481" rpy="0.0 0.0 0.0" />
+  </joint>
   <link name="palm">
     <visual>
       <origin xyz="-0.01631991981409483 0.008746163122994541 -0.015157127057606959" rpy="0.0 2.2567790783676855 2.6496240451442685" />

@@ -54,7 +54,7 @@ def main(argv=None) -> int:
         ax.plot(seeds, power, "s:", color=f"C{i}", mfc="none", label=f"{h}: power (spread {max(power) - min(power)})")
         if all("marginal" in r for r in rs):
             ax.plot(seeds, [r["marginal"] for r in rs], "x", color=f"C{i}", ms=5, label=f"{h}: marginal")
-    ax.set_xlabel("seed (object start-pose perturbation)")
+    ax.set_xlabel("seed (of the synthesis: pre-shapes, object poses; 10 trials a type)")
     ax.set_ylabel("grasps held (of 33; power of 15)")
     ax.grid(alpha=0.3)
     ax.set_xticks(sorted({r["seed"] for rs in runs.values() for r in rs}))

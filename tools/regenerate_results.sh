@@ -40,11 +40,9 @@ $H refine studies/two_drives.yaml --trials best --objective ai_faithful -o $T/tw
 # the capability study's front climbs the soft capability AI (docs/concepts/capability-ai.md); an improved
 # design joins the study with its capability AI computed
 $H refine studies/capability_hand.yaml --trials pareto --objective ai_capability -o $T/capability_hand.csv
-# soft against hard capability over random designs, and the capability study's front refined on it without
-# joining the study: results/capability_refine.csv + .png
-$H refine studies/capability_hand.yaml --trials pareto --steps 10 --check-every 5 --objective ai_capability \
-  --no-add -o $T/capability_refine_front.csv
-python tools/capability_refine.py --refine-csv $T/capability_refine_front.csv --out $R/capability_refine.png
+# soft against hard capability over random designs, and that refinement of the capability study's front
+# (before its improved designs joined it): results/capability_refine.csv + .png
+python tools/capability_refine.py --refine-csv $T/capability_hand.csv --out $R/capability_refine.png
 python - "$T" <<'PY'
 import sys, pandas as pd
 from handopt.study.refine import plot_refinements
@@ -78,10 +76,11 @@ $H grasp-test $R/robot_hand_best_2act.urdf --actuation $R/robot_hand_best_2act.u
   > $R/grasps_held_best_design_2act.json
 
 # grasps held in physics: the seed spread of the grasp test (handopt grasp-test) on three hands
-python tools/grasp_seeds.py --hands human michelangelo frh4 --seeds 0 1 2 3 4 5 6 7 8 9 -o $R/grasps_held_seeds.png
+python tools/grasp_seeds.py --hands michelangelo sensorhand frh4 --seeds 0 1 2 3 4 5 6 7 8 9 -o $R/grasps_held_seeds.png
 
 # the gallery of third-party hands (hands/third_party/): results/gallery.csv and results/gallery/*.png
 $H gallery --samples 20000 --physics -o $R/gallery.csv --render-dir $R/gallery
+$H grasp-test human --workers 2 --json > $R/grasps_held_human.json
 
 # couplings, the soft-AI surrogate, performance
 $H coupling studies/robot_hand.yaml --actuators 2 -o $R/coupling_fit_2act.yaml

@@ -13,7 +13,7 @@ from handopt.core.spec import HandSpec, spec_from_dict
 from handopt.errors import HandoptError
 from handopt.hands import reference as hands
 from handopt.manifold.frozen import load_default
-from handopt.physics.grasp import grasp_test
+from handopt.physics.grasp import REPORT_WORKERS, grasp_test
 from handopt.study import registry
 from handopt.study.config import StudyError
 from handopt.study.registry import spec_scores, summary_columns
@@ -96,7 +96,7 @@ def reference_points(manifold=None, n_samples: int = 20000, seed: int = 0,
         row = {"hand": n, "ai": float(s.ai), "ai_faithful": float(ex["ai_faithful"]),
                "n_actuators": spec.n_actuators, "n_joints": spec.n_joints}
         if held:
-            row["grasps_held"] = grasp_test(n, manifold=fm, seed=seed).n_held
+            row["grasps_held"] = grasp_test(n, manifold=fm, seed=seed, workers=REPORT_WORKERS).n_held
         out.append(row)
     return out
 
