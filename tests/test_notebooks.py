@@ -50,12 +50,20 @@ def execute(path: Path, extra_source: str | None = None, timeout: int = 600):
     env_path = os.environ.get("PYTHONPATH")
     os.environ["PYTHONPATH"] = str(ROOT) + (os.pathsep + env_path if env_path else "")
     os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+    # tqdm.auto (imported by a dependency) warns in a kernel without ipywidgets, naming the environment's
+    # own path in the committed output: the warning says nothing about the notebook
+    warn = os.environ.get("PYTHONWARNINGS")
+    os.environ["PYTHONWARNINGS"] = ",".join(filter(None, [warn, "ignore:IProgress not found"]))
     try:
         with tempfile.TemporaryDirectory() as spec_dir:
             client = NotebookClient(nb, km=_kernel_manager(Path(spec_dir)), timeout=timeout, record_timing=False,
                                     resources={"metadata": {"path": str(path.parent)}})
             client.execute()
     finally:
+        if warn is None:
+            os.environ.pop("PYTHONWARNINGS")
+        else:
+            os.environ["PYTHONWARNINGS"] = warn
         if env_path is None:
             os.environ.pop("PYTHONPATH")
         else:
