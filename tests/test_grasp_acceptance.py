@@ -96,7 +96,7 @@ def test_drives_that_cannot_move_and_a_rigid_paddle_hold_nothing():
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="not met by the current synthesis (seed 0, 10 trials): the lateral grasp holds "
-                   "in 4/10 (6 needed); small diameter 8/10 and tripod 6/10 are held (docs/concepts/grasps-held.md)")
+                   "in 5/10 (6 needed); small diameter 9/10 and tripod 6/10 are held (docs/concepts/grasps-held.md)")
 def test_michelangelo_holds_its_documented_grip_patterns():
     """Ottobock's Michelangelo grip patterns (Ottobock, "Michelangelo Hand" product information and
     instructions for use, grip patterns: opposition (power) grip, lateral grip (key), tripod /
