@@ -123,6 +123,8 @@ def _spec_of_export(urdf: Path):
     joints, tips = [], {}
     for j in root.iter("joint"):
         o, parent, child = j.find("origin"), j.find("parent").get("link"), j.find("child").get("link")
+        if j.get("name") == "wrist_mount_joint":   # the mount above the palm: the writer adds it
+            continue
         if j.get("name").endswith("_tip_joint"):
             tips[j.get("name")[:-len("_tip_joint")]] = Tip(parent, vec(o, "xyz"), vec(o, "rpy"))
         elif j.get("type") == "fixed":
@@ -154,26 +156,27 @@ def reexported(tmp_path_factory):
 
 
 def test_exported_design_imports_at_its_hand_length_without_sidecar(reexported, tmp_path):
-    """The re-export carries a wrist mount link above the palm: the URDF alone (no sidecar, no
-    options) gives the design's 185.2 mm within 2 %, where the committed file, without the mount,
-    gives 171 mm by the proportions."""
+    """The export carries a wrist mount link above the palm: the URDF alone (no sidecar, no
+    options) gives the design's 185.2 mm within 2 %, where the same file without the mount (as
+    exports were written before) gives 171 mm by the proportions."""
     out, spec, _ = reexported
     text = out.read_text()
     assert '<link name="wrist_mount" />' in text
-    # the re-export is the committed file plus the mount link and its joint to the palm
-    no_mount = re.sub(r'\s*<link name="wrist_mount" />|\s*<joint name="wrist_mount_joint".*?</joint>', "", text,
-                      flags=re.S)
 
     def rounded(t):   # the sidecar holds the offsets in degrees: a float's last digit may differ
         return re.sub(r"-?\d+\.\d+(?:e-?\d+)?", lambda m: f"{float(m.group()):.10g}", t)
 
-    assert rounded(no_mount) == rounded(COMMITTED_EXPORT.read_text())
+    assert rounded(text) == rounded(COMMITTED_EXPORT.read_text())   # the committed export is this writer's
     alone = tmp_path / "best.urdf"
     shutil.copy(out, alone)
     h = resolve(alone)
     assert "wrist mount (origin of link 'wrist_mount')" in h.length_rule
     assert abs(h.hand_length - spec.hand_length) < 0.02 * spec.hand_length
-    shutil.copy(COMMITTED_EXPORT, alone)    # the fault: the committed file alone is 171 mm
+    # the fault mended: without the mount link and its joint the file alone is 171 mm
+    no_mount = re.sub(r'\s*<link name="wrist_mount" />|\s*<joint name="wrist_mount_joint".*?</joint>', "", text,
+                      flags=re.S)
+    assert "wrist_mount" not in no_mount
+    alone.write_text(no_mount)
     assert abs(resolve(alone).hand_length - spec.hand_length) > 0.05 * spec.hand_length
 
 
