@@ -138,10 +138,11 @@ def close_dynamic(scene: Scene, cand, gt, frames=None) -> dict:
     c1 = hm.ctrl(scene.act, cand.u_closed)
     sq = np.array([hm.settings.squeeze_for(hm.slide[k], hm.hand_length) for k in range(len(c0))])
     squeeze = np.array([bool(cand.touched[c]) for c in hm.drive_columns], bool)
-    c2 = c1 + np.where(squeeze & (np.abs(c1 - c0) > 1e-9), np.sign(c1 - c0), 0.0) * sq
+    squeeze &= np.abs(c1 - c0) > 1e-9   # a drive that did not move has no closing direction
+    c2 = c1 + np.where(squeeze, np.sign(c1 - c0), 0.0) * sq
     if gt.kind in STALL_KINDS:   # to the end of the closing range: the force limit stalls the drive
         lo_c, hi_c = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
-        c2 = np.where(squeeze & (np.abs(c1 - c0) > 1e-9), np.where(c1 >= c0, hi_c, lo_c), c2)
+        c2 = np.where(squeeze, np.where(c1 >= c0, hi_c, lo_c), c2)
     dt = m.opt.timestep
     pose = d.qpos[scene.qadr:scene.qadr + 7].copy()
 

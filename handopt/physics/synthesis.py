@@ -384,8 +384,9 @@ class Scene:
         cs = self.contacts(CONTACT_MARGIN)
         stopped = ~active & (np.abs(step) > 1e-12) & (np.abs(u - goal) > 1e-9)
         if cs and opposed(cs, gt):
+            before = pos
             u, pos = self._touch(cand, gt, u, pos, step, goal, stopped)
-            pushed += float(np.linalg.norm(pos - cand.pos)) > 0
+            pushed += float(np.linalg.norm(pos - before))
         cand.u_closed = u
         cand.touched = stopped
         if pushed > 0:   # the start, again, at the pushed pose
