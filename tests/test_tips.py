@@ -67,15 +67,18 @@ def test_gallery_hand_finds_the_tips_its_entry_names(name, fm):
         return
     # Shadow (MJCF, geoms stripped): the distal bodies sit at their joints and carry no geoms, so the
     # point is the rule's nail point, scaled by the segment before it: 25 mm (fingers: each distal
-    # body's pos 0 0 0.025 in the file) and 32 mm (thumb); the entry's own point (0, 7, 22) mm is an
-    # estimate from the datasheet's phalanx lengths, which the file does not hold
+    # body's pos 0 0 0.025 in the file) and 32 mm (thumb); the entry names that point (its former
+    # datasheet estimate, (0, 7, 22) mm, is a --tip override: docs/how-to/score-your-hand.md)
     text = Path(e["file"]).read_text()
     for r, (link, xyz, _) in zip(rows, named):
         seg = float(re.search(rf'<body name="{link}" pos="0 0 ([0-9.]+)"', text).group(1))
         hl = seg / PHALANGES[r["digit"]][1]
         want = [0.0, NAIL_HEIGHT * hl, NAIL_AT * PHALANGES[r["digit"]][2] * hl]
         np.testing.assert_allclose(np.asarray(r["xyz_mm"]) / 1000, want, atol=1e-6)
-        assert xyz[1] > 0 and xyz[2] > 0    # on the nail side, along the segment, as the entry's point
+        np.testing.assert_allclose(np.asarray(r["xyz_mm"]) / 1000, xyz, atol=1e-6)   # where the entry puts it
+    # the entry's tips (mm to 3 decimals) and the found ones: the same AI, the same hand length
+    assert found.hand_length == pytest.approx(given.hand_length, abs=1e-5)
+    assert _ai(found, fm) == pytest.approx(_ai(given, fm), abs=1e-9)
     # the printed options give back the same tips and the same score (they are what --tip takes, in mm)
     opts = found.frames["tips_found"]["options"].split()[1::2]
     again = resolve(e["file"], [_mm_to_m(t) for t in opts], samples=20000)

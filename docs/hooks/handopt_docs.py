@@ -26,12 +26,6 @@ if str(ROOT) not in sys.path:  # the checkout's handopt, also where it is not in
 
 # what of results/ the site serves (figures, and the tables and records the pages link to)
 RESULT_SUFFIXES = {".png", ".csv", ".json", ".yaml", ".urdf"}
-# what a command does, for the commands whose parser carries no help text (the parser's own help wins)
-HELP_FALLBACK = {
-    "handopt manifold build": "fit and freeze the human manifold",
-    "handopt manifold sweep": "the model-selection sweep over the back-constraint width",
-    "handopt manifold show": "draw the latent space",
-}
 CLI_PAGE = "reference/cli.md"
 
 
@@ -53,7 +47,7 @@ def commands(parser: argparse.ArgumentParser | None = None, prefix: str = "hando
     out = []
     for name, helptext, sub in _subcommands(parser):
         full = f"{prefix} {name}"
-        out.append((full, helptext or sub.description or HELP_FALLBACK.get(full, ""), sub))
+        out.append((full, helptext or sub.description or "", sub))
         out.extend(commands(sub, full))
     return out
 

@@ -94,7 +94,8 @@ def register(sub) -> None:
     d.add_argument("--dataset", help="check: a dataset file (from `dataset human`, or own data in the "
                                      "handopt.human.dataset format) instead of generating one")
     d.add_argument("--figure", default="results/human_realism.png", help="check: figure path")
-    d.add_argument("--seed", type=int, default=2013)
+    d.add_argument("--seed", type=int, default=2013,
+                   help="seed of the generated human dataset (human, and check without --dataset)")
     d.set_defaults(func=cmd_dataset)
 
 

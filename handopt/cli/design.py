@@ -168,7 +168,7 @@ def _add_surrogate_parser(sub):
     su.add_argument("--samples", type=int, default=20000, help="random actuator samples per design")
     su.add_argument("--temperatures", type=float, nargs="+", default=[0.1, 0.25, 0.5],
                     help="soft AI temperatures in cell widths")
-    su.add_argument("--seed", type=int, default=0)
+    su.add_argument("--seed", type=int, default=0, help="seed of the random designs and their samples")
     su.add_argument("--population", choices=["uniform", "template"], default="uniform",
                     help="uniform over the space, or between the human-like template and a uniform design")
     su.add_argument("-o", "--output", default="results/soft_vs_hard.png", help="PNG (the CSV goes next to it)")

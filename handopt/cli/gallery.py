@@ -26,7 +26,7 @@ def register(sub) -> None:
                                        "grasps reached) and draw them with their frames")
     g.add_argument("--hand", action="append", help="only this gallery hand (repeatable; default: all)")
     g.add_argument("--samples", type=int, default=20000, help="uniform random actuator samples per hand")
-    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--seed", type=int, default=0, help="actuator-sampling seed (and the grasp test's)")
     g.add_argument("-o", "--output", default="results/gallery.csv", help="CSV file ('' to skip writing)")
     g.add_argument("--render-dir", default="results/gallery", help="folder of the <hand>.png renders")
     g.add_argument("--no-render", action="store_true", help="skip the renders")

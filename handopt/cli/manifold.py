@@ -204,7 +204,7 @@ def register(sub) -> None:
     c.add_argument("--hands", nargs="+", metavar="NAME",
                    help="reference hands to score (default: every reference hand, each at its own hand length in mm)")
     c.add_argument("--samples", type=int, help="uniform random actuator samples per hand (default: the hand's scheme)")
-    c.add_argument("--seed", type=int, default=0)
+    c.add_argument("--seed", type=int, default=0, help="actuator-sampling seed (the same on both manifolds)")
     c.add_argument("--capability", action="store_true",
                    help="also each hand's capability AI and capability AUC on both, and their rank agreement "
                         "(2-4 s a hand and manifold)")

@@ -126,7 +126,7 @@ def register(sub) -> None:
     sc.add_argument("--clip", action="store_true", help="with 'poses': clip joint angles outside the ranges (deg), "
                                                         "with a per-joint report")
     sc.add_argument("--samples", type=int, help="uniform random actuator samples (default: the hand's scheme)")
-    sc.add_argument("--seed", type=int, default=0)
+    sc.add_argument("--seed", type=int, default=0, help="actuator-sampling seed")
     sc.add_argument("--json", action="store_true")
     sc.add_argument("--tip", action="append",
                     help="LINK, LINK@x,y,z or LINK@x,y,z,r,p,y (mm, degrees; a URDF link, MJCF body or site; "

@@ -54,6 +54,7 @@ from __future__ import annotations
 
 import json
 import os
+import statistics
 import subprocess
 import sys
 import time
@@ -81,12 +82,17 @@ def _memory_part(quick: bool, say) -> dict:
     return out
 
 
-def run_part(args: list[str], timeout: float = 600) -> dict:
+def run_part(args: list[str], timeout: float = 600, passive: bool = True) -> dict:
     """Run one part in its own process (``args``: ``["part", NAME, ARG..., "--quick"?]``, NAME one of
     :data:`PART_MODULES`) and return its JSON result with ``wall_seconds``, or ``error`` with the
-    last lines of what it wrote."""
+    last lines of what it wrote.  ``passive``: OpenMP's idle threads sleep (``OMP_WAIT_POLICY=PASSIVE``
+    unless the environment sets it) so that a part's threads do not spin against the bench's own
+    process; False: the environment as a user's run has it (the capability part: its search is 40
+    short autograd steps, whose idle threads PASSIVE puts to sleep between steps, 2.5 times slower,
+    a setting no study sets)."""
     env = dict(os.environ)
-    env.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+    if passive:
+        env.setdefault("OMP_WAIT_POLICY", "PASSIVE")
     root = str(Path(__file__).resolve().parents[3])   # the folder holding the handopt package
     env["PYTHONPATH"] = root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
     _, name, *rest = args
@@ -105,6 +111,9 @@ TARGETS = {
     "million_peak_gib": 2.0, "designs_per_min": 200, "fit_speedup_vs_gpy": 3.0,
     "physics_seconds": 120.0,   # every grasp type and object of one hand on 2 cores
     "memory_peak_ratio": 1.5,   # peak RSS of a 10x larger scoring over the smaller one
+    # the first set timed, over the median of the others (same projector): 1 when none is measured cold
+    "projection_first_set_ratio": 0.8,
+    "capability_estimate_seconds": 1.0,   # the study-trial capability estimate of one hand on 2 cores
 }
 
 
@@ -142,7 +151,7 @@ def run(quick: bool = False, parts=PARTS, out: str | Path | None = "results/benc
         res["memory"] = _memory_part(quick, say)
     if "capability" in parts:
         say("capability AI ...")
-        res["capability"] = run_part(["part", "capability", *q], timeout=1800)
+        res["capability"] = run_part(["part", "capability", *q], timeout=1800, passive=False)
     res["load_average_end"] = list(os.getloadavg())
     res["total_seconds"] = time.perf_counter() - t0
     res["targets"] = _targets(res)
@@ -161,6 +170,12 @@ def _targets(res: dict) -> dict:
         t["projection_poses_per_s"] = {name: {"value": e["fast_poses_per_s"], "target": target,
                                               "met": e["fast_poses_per_s"] >= target}
                                        for name, e in pr["sets"].items()}
+        rates = [e["fast_poses_per_s"] for e in pr["sets"].values()]
+        if len(rates) > 1:
+            ratio = rates[0] / statistics.median(rates[1:])
+            t["projection_first_set_ratio"] = {"set": next(iter(pr["sets"])), "value": ratio,
+                                               "target": TARGETS["projection_first_set_ratio"],
+                                               "met": ratio >= TARGETS["projection_first_set_ratio"]}
         dev = pr["all_sets"]["fast_max_dev"]
         t["projection_max_dev"] = {"value": dev, "target": TARGETS["projection_max_dev"],
                                    "met": dev <= TARGETS["projection_max_dev"]}
@@ -184,6 +199,11 @@ def _targets(res: dict) -> dict:
         t["fit_speedup_vs_gpy"] = {"value": v, "target": TARGETS["fit_speedup_vs_gpy"],
                                    "met": v >= TARGETS["fit_speedup_vs_gpy"],
                                    "lower_bound": "speedup_vs_gpy" not in f}
+    c = res.get("capability", {})
+    if "max_estimate_seconds" in c:
+        t["capability_estimate_seconds"] = {"value": c["max_estimate_seconds"],
+                                            "target": TARGETS["capability_estimate_seconds"],
+                                            "met": c["max_estimate_seconds"] <= TARGETS["capability_estimate_seconds"]}
     ph = res.get("physics", {})
     if "hands" in ph:
         t["physics_seconds"] = {"value": max(h["seconds"] for h in ph["hands"].values()),

@@ -56,6 +56,7 @@ def bench_capability(quick: bool = False) -> dict:
             "max_abs_subset_error": max(abs(r["subset_error"]) for r in rows.values()),
             "max_abs_doubled_change": max((abs(r.get("doubled_change", 0.0)) for r in rows.values()), default=0.0),
             "estimate": dict(ESTIMATE), "threads": int(torch.get_num_threads()),
+            "omp_wait_policy": os.environ.get("OMP_WAIT_POLICY") or "unset (the OpenMP runtime's default)",
             "max_estimate_seconds": max(r["estimate_seconds"] for r in rows.values()),
             "max_abs_estimate_error": max(abs(r["estimate_error"]) for r in rows.values()),
             "max_abs_estimate_auc_error": max(abs(r["estimate_auc_error"]) for r in rows.values())}

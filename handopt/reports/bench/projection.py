@@ -66,10 +66,10 @@ def bench_projection(quick: bool = False) -> dict:
     gamma = float(sd["gamma_bc"])
     gpy_map = _gpy_mapping(Yt.numpy(), sd["A"], gamma)
     loads = _workloads(fm, quick)
-    rep = 2 if quick else 5
+    rep = 3 if quick else 5
     # and more repeats while a projector's timed calls total under min_time s (up to 10x rep), so a small
     # set (the human test set: 4 950 poses, a few ms a call) is not one scheduler hiccup
-    min_time = 0.25 if quick else 0.5
+    min_time = 0.4 if quick else 0.5
     res = {"n_centres": int(Yt.shape[0]), "dim": int(Yt.shape[1]), "gamma_bc": gamma,
            "projector": type(fp).__name__, "projection_kernel": fp.kernel,
            "fast_build_seconds": build_s, "fast_check_deviation": fp.check_deviation,

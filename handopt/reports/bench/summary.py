@@ -85,6 +85,9 @@ def summary(res: dict) -> str:
     for name, tg in res.get("targets", {}).items():
         if isinstance(tg, dict) and "met" not in tg:
             L.append(f"target {name}: " + ", ".join(f"{k} {'met' if v['met'] else 'NOT met'}" for k, v in tg.items()))
+        elif name == "projection_first_set_ratio":
+            L.append(f"target {name}: {tg['set']} at x{tg['value']:.2f} of the others' median "
+                     f"(at least x{tg['target']:.1f}) {'met' if tg['met'] else 'NOT met'}")
         else:
             L.append(f"target {name}: {'met' if tg['met'] else 'NOT met'}")
     b = res.get("build", {})
@@ -102,9 +105,17 @@ def summary(res: dict) -> str:
                  f"at most {c['max_seconds']:.1f} s "
                  f"a hand; subset (sample stride {c['subset_stride']}) error at most {c['max_abs_subset_error']:.2f} "
                  f"points; doubling samples, steps and starts changes it by at most {c['max_abs_doubled_change']:.2f}")
+        if "max_estimate_seconds" in c:
+            L.append(f"  study-trial estimate ({c['estimate']['per_cell']} test poses a grid cell; OpenMP wait policy "
+                     f"{c.get('omp_wait_policy', '?')}): at most {c['max_estimate_seconds']:.2f} s a hand, "
+                     "error at most "
+                     f"{c['max_abs_estimate_error']:.2f} points of capability AI and "
+                     f"{c['max_abs_estimate_auc_error']:.2f} of capability AUC")
         for name, e in c["hands"].items():
             dbl = f", doubled {e['doubled_ai']:.2f}" if "doubled_ai" in e else ""
+            est = (f", estimate {e['estimate_ai']:.2f} / AUC {e['estimate_auc']:.2f} ({e['estimate_seconds']:.2f} s)"
+                   if "estimate_ai" in e else "")
             L.append(f"  {name:24s} {e['drives']:>2} drives  {e['ai_capability']:6.2f} %  {e['seconds']:5.1f} s  "
-                     f"subset {e['subset_ai']:6.2f} ({e['subset_seconds']:.1f} s){dbl}")
+                     f"subset {e['subset_ai']:6.2f} ({e['subset_seconds']:.1f} s){dbl}{est}")
     L.append(f"total {res['total_seconds']:.0f} s")
     return "\n".join(L)
