@@ -416,3 +416,45 @@ def test_mjcf_geom_classes_are_resolved(tmp_path):
         assert f2.type == "capsule" and f2.size == pytest.approx((0.007, 0.01))
     for a, b in zip(c.shapes["f2"], x.shapes["f2"]):
         assert np.allclose(np.abs(a.quat), np.abs(b.quat), atol=1e-6)
+
+
+def test_grasp_test_table_is_the_same_on_one_and_on_two_worker_processes():
+    """Types are handed to whichever forked worker is free: every trial has its own seed and each
+    scene is reset at every candidate, so the table and every run are those of one process."""
+    from handopt.physics.grasp import grasp_test
+
+    kw = dict(grasps=[1, 9, 14, 16], trials=2, candidates=8)
+    one = grasp_test("michelangelo", workers=1, **kw)
+    two = grasp_test("michelangelo", workers=2, **kw)
+    assert list(two.table["grasp"]) == [1, 9, 14, 16]
+    a = json.dumps(one.table.to_dict("records"), sort_keys=True, default=str)
+    b = json.dumps(two.table.to_dict("records"), sort_keys=True, default=str)
+    assert a == b
+    assert json.dumps(one.runs, sort_keys=True, default=str) == json.dumps(two.runs, sort_keys=True, default=str)
+    # and the test ran something: a trial closed on its object in each run
+    assert any(r["palm_pose"] is not None for runs in two.runs.values() for r in runs)
+
+
+def test_a_type_is_tested_on_its_own_object_whatever_ran_before_it():
+    """Types 6 and 30 hold the same gelatin box with its axes in another order: each is simulated
+    with its own box (a scene per object, not per name), so type 30 gives the same rows run alone
+    as after type 6 in the same process."""
+    from handopt.physics.grasp import test_type
+    from handopt.physics.model import build_hand, drive_settings, physics_hand
+    from handopt.physics.objects import grasp_types
+
+    T = {g.number: g for g in grasp_types(None)}
+    a, b = T[6].objects[0], T[30].objects[0]
+    assert a.name == b.name and a.size != b.size          # the case this guards
+    h, kind = physics_hand("michelangelo")
+    hm = build_hand(h.model, h.actuation, h.hand_length, kind, drive_settings(kind, None, None), self_collision=True)
+    alone = test_type(hm, h.actuation, T[30], 2, 0, None, {})
+    scenes: dict = {}
+    test_type(hm, h.actuation, T[6], 2, 0, None, scenes)
+    after = test_type(hm, h.actuation, T[30], 2, 0, None, scenes)
+    sizes = {tuple(round(float(v), 6) for v in sc.m.geom_size[sc.geom]) for sc in scenes.values()}
+    assert sizes == {tuple(round(v, 6) for v in a.size), tuple(round(v, 6) for v in b.size)}
+    def same(r):
+        return json.dumps(r["runs"], sort_keys=True, default=str)
+
+    assert same(alone) == same(after)

@@ -46,8 +46,10 @@ not scaled to the hand), ``trials`` trials, each from its own seed ``(seed, gras
 
 The cheaper subset for study trials is ``trials=QUICK_TRIALS`` (4; held when 3 or 4 hold: the lower
 bounds of 3/4 and 2/4 are 0.30 and 0.15); its error against the full test is measured in the
-README.  ``workers``: grasp types are shared among that many processes (fork).  The same hand,
-seed and settings give the same table (MuJoCo is deterministic).
+README.  ``workers``: that many forked processes take the grasp types one at a time, each the next
+type when it is free (the hand is built once, before the fork).  The same hand, seed and settings
+give the same table on any number of workers (MuJoCo is deterministic, every trial has its own
+seed, a scene is reset at every candidate).
 """
 from __future__ import annotations
 
@@ -263,9 +265,12 @@ def test_type(hm, actuation, gt, trials: int = TRIALS, seed: int = 0, timestep=N
     out = []
     for t in range(trials):
         obj = gt.objects[t % len(gt.objects)]
-        if obj.name not in scenes:
-            scenes[obj.name] = Scene(hm, actuation, obj, timestep)
-        out.append(run_trial(scenes[obj.name], gt, np.random.default_rng([int(seed), gt.number, t]),
+        # a scene per object as the type defines it: one name may come in two sizes or axis orders
+        # (the gelatin box of types 6 and 30), so the key is the whole object, not its name
+        key = (obj.name, obj.shape, tuple(obj.size), float(obj.mass))
+        if key not in scenes:
+            scenes[key] = Scene(hm, actuation, obj, timestep)
+        out.append(run_trial(scenes[key], gt, np.random.default_rng([int(seed), gt.number, t]),
                              frames=kw.get("frames") if t == 0 else None,
                              **{k: v for k, v in kw.items() if k != "frames"}))
     k = sum(r["held"] for r in out)
@@ -341,10 +346,17 @@ class GraspTestResult:
                 "grasps": rows}
 
 
-def _part(args):
-    hand, numbers, kw = args
-    r = grasp_test(hand, grasps=numbers, workers=1, **kw)
-    return r.table.to_dict("records"), r.runs
+# what a forked worker of grasp_test reads: the hand built once in the parent (its MuJoCo model, the
+# drives), the types by number and test_type's options; each worker keeps its own scenes
+_FORKED: dict = {}
+
+
+def _one_type(number: int):
+    """One grasp type in a forked worker (grasp_test with workers > 1): its table row and runs."""
+    f = _FORKED
+    r = test_type(f["hm"], f["actuation"], f["types"][number], f["trials"], f["seed"], f["timestep"],
+                  f.setdefault("scenes", {}), **f["kw"])
+    return r, r.pop("runs")
 
 
 def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, grasps=None, seed: int = 0,
@@ -388,17 +400,19 @@ def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, 
     rows, runs = [], {}
     scenes: dict = {}
     if workers > 1 and len(types) > 1 and frames is None:
-        kw = dict(tips=tips, palm=palm, actuation=actuation, hand_length=hand_length, seed=seed,
-                  joint_torque=joint_torque, squeeze_deg=squeeze_deg, trials=trials, candidates=candidates,
-                  simulate_best=simulate_best, timestep=timestep, objects_file=objects_file,
-                  self_collision=self_collision, **frame_options)
-        chunks = [[g.number for g in types[k::workers]] for k in range(workers)]
-        with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")) as ex:
-            parts = list(ex.map(_part, [(hand, c, kw) for c in chunks if c]))
-        for tab, rr in parts:
-            rows += tab
-            runs.update(rr)
-        rows.sort(key=lambda r: r["grasp"])
+        # one task a type, handed to whichever worker is free (types differ several-fold in cost); the
+        # hand is built once here and reaches the workers by fork.  Every trial has its own seed and a
+        # scene is reset at every trial, so the table does not depend on which worker ran a type
+        _FORKED.clear()
+        _FORKED.update(hm=hm, actuation=h.actuation, types={g.number: g for g in types}, trials=trials, seed=seed,
+                       timestep=timestep, kw=dict(n_candidates=candidates, simulate_best=simulate_best))
+        try:
+            with ProcessPoolExecutor(min(workers, len(types)), mp_context=multiprocessing.get_context("fork")) as ex:
+                for row, rr in ex.map(_one_type, [g.number for g in types]):
+                    rows.append(row)
+                    runs[row["grasp"]] = rr
+        finally:
+            _FORKED.clear()
         types = []
     for gt in types:
         cb = (lambda m, d, ph, _g=gt.number: frames(_g, m, d, ph)) if frames else None

@@ -34,15 +34,16 @@ def primitive_wrenches(points, normals, centre, mu: float, rho: float, edges: in
     P = np.atleast_2d(np.asarray(points, float))
     N = np.atleast_2d(np.asarray(normals, float))
     c = np.asarray(centre, float)
-    out = []
-    for p, n in zip(P, N):
-        n = n / np.linalg.norm(n)
-        t1, t2 = _tangents(n)
-        for k in range(edges):
-            a = 2 * math.pi * k / edges
-            f = n + mu * (math.cos(a) * t1 + math.sin(a) * t2)
-            out.append(np.concatenate([f, np.cross(p - c, f) / rho]))
-    return np.array(out).reshape(-1, 6)
+    if len(P) == 0:
+        return np.zeros((0, 6))
+    N = N / np.linalg.norm(N, axis=1, keepdims=True)
+    T = np.array([_tangents(n) for n in N])                      # (contacts, 2, 3)
+    a = np.array([2 * math.pi * k / edges for k in range(edges)])
+    cs, sn = np.array([math.cos(v) for v in a]), np.array([math.sin(v) for v in a])
+    # f[i, k] = n_i + mu (cos a_k t1_i + sin a_k t2_i), contact-major as the wrenches are listed
+    F = N[:, None, :] + mu * (cs[None, :, None] * T[:, None, 0, :] + sn[None, :, None] * T[:, None, 1, :])
+    tau = np.cross(np.broadcast_to((P - c)[:, None, :], F.shape), F) / rho
+    return np.concatenate([F, tau], axis=2).reshape(-1, 6)
 
 
 def epsilon(points, normals, centre, mu: float, rho: float, edges: int = EDGES) -> float:

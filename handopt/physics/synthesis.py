@@ -148,6 +148,8 @@ class Scene:
         self.body = m.body("object").id
         self.geom = m.geom("object_geom").id
         self.qadr = int(m.joint("object_free").qposadr[0])
+        # the driven joints' qpos addresses, in the actuation's row order (HandMJCF.set_joints, looked up once)
+        self._joint_qadr = np.array([int(m.joint(jn).qposadr[0]) for jn in hm.joints], int)
         self.vadr = int(m.joint("object_free").dofadr[0])
         self.hand_geoms = {m.geom(g).id for g in hm.geoms}
         self._hand_ids = np.array(sorted(self.hand_geoms), int)
@@ -182,7 +184,8 @@ class Scene:
 
     # -- posing ---------------------------------------------------------------------------------
     def set_hand(self, u) -> None:
-        self.hm.set_joints(self.m, self.d, self.act.coupling @ np.asarray(u, float) + self.act.offsets)
+        q = self.act.coupling @ np.asarray(u, float) + self.act.offsets
+        self.d.qpos[self._joint_qadr] = q[:len(self._joint_qadr)]
 
     def set_object(self, pos, R) -> None:
         self.d.qpos[self.qadr:self.qadr + 3] = pos
@@ -407,7 +410,8 @@ class Scene:
         self.set_object(cand.pos, cand.R)
         self.set_hand(u)
         self.forward(CONTACT_MARGIN)
-        self.rank(cand, gt=None, contacts=self.contacts(CONTACT_MARGIN))
+        # ranked only where the contacts show the type's opposition: the others are never simulated
+        self.rank(cand, gt, self.contacts(CONTACT_MARGIN), only_shown=True)
 
     def _touch(self, cand: Candidate, gt: GraspType, u, pos, step, goal, stopped):
         """Both sides of the grasp brought to touch (module docstring, step 3): the drives a contact
@@ -454,12 +458,17 @@ class Scene:
             u, pos = new_u, new_pos
         return u, pos
 
-    def rank(self, cand: Candidate, gt: GraspType | None, contacts) -> None:
+    def rank(self, cand: Candidate, gt: GraspType | None, contacts, only_shown: bool = False) -> None:
+        """The candidate's contacts, whether they show ``gt``'s opposition and their epsilon quality;
+        ``only_shown``: quality 0 without computing it where they do not (such a candidate is left out)."""
         cand.contacts = contacts
-        pos, _ = self.object_pose()
-        cand.quality = epsilon([c.pos for c in contacts], [c.normal for c in contacts], pos, MU, self.obj.extent)
         if gt is not None:
             cand.type_ok = opposition_ok(gt, contacts)
+        if only_shown and not cand.type_ok:
+            cand.quality = 0.0
+            return
+        pos, _ = self.object_pose()
+        cand.quality = epsilon([c.pos for c in contacts], [c.normal for c in contacts], pos, MU, self.obj.extent)
 
 
 def opposed(contacts, gt: GraspType, cos: float = -0.2) -> bool:
