@@ -57,9 +57,6 @@ PY
 # every front design: grasps reached, capability AI and grasps held in physics (recorded with the studies)
 $H study pareto robot_hand faithful_hand prosthesis two_drives capability_hand --grasps --capability --physics \
   -o $R/study_fronts.png
-for s in robot_hand faithful_hand prosthesis robot_hand_nsga2 two_drives capability_hand; do
-  $H study table $s -o $R/study_$s.csv
-done
 $H study importance robot_hand -o $R/importance
 $H export-urdf --study faithful_hand --trial best -o $R/robot_hand_best.urdf
 $H export-urdf --study two_drives --trial best -o $R/robot_hand_best_2act.urdf
@@ -98,6 +95,8 @@ if grep -q amx_tile /proc/cpuinfo; then
 fi
 # on a CPU with AVX2 and no AVX-512 (AMD EPYC): the automatic projector choice measured there
 OMP_NUM_THREADS=2 $H bench --parts projection -o $R/bench_epyc_avx2.json
+# the quick bench's projection: its first set (the human test set) against the others' median
+OMP_NUM_THREADS=2 $H bench --quick --parts projection -o $R/bench_quick_projection.json
 OMP_NUM_THREADS=2 $H bench --parts capability -o $R/bench_capability.json
 OMP_NUM_THREADS=2 $H bench --parts physics -o $R/bench_physics.json
 OMP_NUM_THREADS=2 $H bench --parts build -o $R/bench_build.json
@@ -106,6 +105,10 @@ OMP_NUM_THREADS=2 $H bench --parts memory -o $R/bench_memory.json
 # every front design of the example studies
 $H capability --studies robot_hand faithful_hand prosthesis robot_hand_nsga2 two_drives capability_hand \
   -o $R/capability_drives.png
+# the study tables, after the capability report has recorded the NSGA-II study's front capability
+for s in robot_hand faithful_hand prosthesis robot_hand_nsga2 two_drives capability_hand; do
+  $H study table $s -o $R/study_$s.csv
+done
 python tests/test_notebooks.py   # re-executes the notebooks in place
 
 # how far the reference can be trusted: the shipped manifold against one rebuilt from another dataset seed
