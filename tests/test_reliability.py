@@ -170,6 +170,31 @@ def test_eight_workers_on_the_default_storage_never_lock(tmp_path):
     _check_shared_budget(load_study("par", str(path)), 16, min_pids=8)
 
 
+def test_a_surplus_ask_is_not_counted_as_running():
+    """The state `study run` reports is read at once and within the budget: a trial another process
+    asked beyond it an instant ago (RUNNING until its owner tells it FAILED as a surplus) is not
+    one of the running trials, so finished plus running never exceeds the budget (a report that
+    read them apart once gave 59 finished + 2 running of 60)."""
+    from handopt.study import finished_and_running
+
+    study = optuna.create_study()
+    done = [study.ask() for _ in range(59)]
+    for t in done:
+        study.tell(t, 1.0)
+    last, extra = study.ask(), study.ask()             # #59 the budget's last trial, #60 beyond it
+    assert finished_and_running(study, 60) == (59, 1)
+    assert finished_and_running(study) == (59, 2)        # no budget given: every running trial
+    study.tell(extra, state=optuna.trial.TrialState.FAIL)   # what its owner does (run_trial's surplus)
+    assert finished_and_running(study, 60) == (59, 1)
+    study.tell(last, 1.0)
+    assert finished_and_running(study, 60) == (60, 0)
+    refined = study.ask()                                 # a design added by refinement is extra
+    refined.set_user_attr("refined_from", 3)
+    assert finished_and_running(study, 60) == (60, 0)
+    study.tell(refined, 1.0)
+    assert finished_and_running(study, 60) == (60, 0)
+
+
 @pytest.mark.skipif(not POSTGRES_URL, reason="HANDOPT_TEST_POSTGRES_URL not set (.ci/run starts a server)")
 def test_one_study_shared_by_two_machines_on_postgresql(tmp_path):
     """Two `handopt study run` invocations (as on two machines) with the same config and URL,

@@ -13,7 +13,6 @@ from handopt.lazy import lazy
 importance = lazy("handopt.study.importance")
 journal = lazy("handopt.study.journal")
 objectives = lazy("handopt.study.objectives")
-optuna_trial = lazy("optuna.trial")
 pd = lazy("pandas")
 reference = lazy("handopt.hands.reference")
 results = lazy("handopt.study.results")
@@ -41,9 +40,11 @@ def cmd_study_run(args):
               "n_actuators": t.user_attrs["n_actuators"],
               "n_joints": t.user_attrs["n_joints"]}
              for t in studylib.front_ai_actuators(trials, studylib.ai_key(study))]
-    # other processes' trials
-    running = len(study.get_trials(deepcopy=False, states=(optuna_trial.TrialState.RUNNING,)))
-    res = {"study": study.study_name, "storage": study_storage(args), "finished": studylib.n_finished(study),
+    # other processes' trials: finished and running read at once, within the budget (a trial asked
+    # beyond it, failed by its owner an instant later, is not one of them)
+    finished, running = studylib.finished_and_running(study, args.n_trials if args.n_trials is not None
+                                                      else cfg.n_trials)
+    res = {"study": study.study_name, "storage": study_storage(args), "finished": finished,
            "running": running, "complete": len(trials), "failed": n_fail, "seconds": round(wall, 1),
            "cpu_seconds_main": round(time.process_time() - c0, 1), "front": front}
 

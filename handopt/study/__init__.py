@@ -82,13 +82,14 @@ from handopt.study.results import (
     trial_spec,
     trials_table,
 )
-from handopt.study.run import budget_left, enqueue_templates, n_finished, run_study, run_trial
+from handopt.study.run import budget_left, enqueue_templates, finished_and_running, n_finished, run_study, run_trial
 from handopt.study.storage import load_study, make_storage, manifold_study_name, open_study, storage_of, trial_id
 
 __all__ = ["StudyConfig", "SamplerConfig", "SamplingConfig", "StudyError", "ManifoldMismatch", "load_config",
            "example_configs",
            "make_storage", "open_study", "load_study", "storage_of", "trial_id", "manifold_study_name",
-           "run_study", "run_trial", "enqueue_templates", "n_finished", "budget_left", "completed",
+           "run_study", "run_trial", "enqueue_templates", "n_finished", "finished_and_running", "budget_left",
+           "completed",
            "ai_key", "front_ai_actuators", "trials_table", "reference_points", "front_summary", "select_trial",
            "trial_spec",
            "record_front", "trial_measure", "recorded", "FRONT_MEASURES",

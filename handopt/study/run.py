@@ -101,6 +101,21 @@ def budget_left(study, total: int) -> int:
     return total - sum(_finished(t) or t.state == S.RUNNING for t in study.get_trials(deepcopy=False))
 
 
+def finished_and_running(study, total: int | None = None) -> tuple[int, int]:
+    """From one read of the study: how many trials are finished, and how many running within the
+    budget ``total``.  A trial another process asked beyond the budget an instant ago is RUNNING
+    until its owner tells it FAILED as a surplus (:func:`_surplus`); it is not counted, so finished
+    plus running never exceeds ``total``.  ``total`` None: every running trial."""
+    S = optuna.trial.TrialState
+    finished = running = before = 0
+    for t in sorted(study.get_trials(deepcopy=False), key=lambda t: t.number):
+        finished += _finished(t)
+        if t.state == S.RUNNING and (total is None or before < total):
+            running += 1
+        before += _counts(t)
+    return finished, running
+
+
 def _surplus(study, trial, total: int) -> bool:
     """Whether a just-asked trial lies beyond the budget: ``total`` trials numbered before it are
     finished, running or waiting (another process asked in the same instant)."""
