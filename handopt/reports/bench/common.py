@@ -36,10 +36,12 @@ def rss_mib() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
-def best(fn, repeat: int = 3, min_time: float = 0.0):
-    """(best seconds, last result) over ``repeat`` calls (more while under ``min_time`` total)."""
+def best(fn, repeat: int = 3, min_time: float = 0.0, max_calls: int | None = None):
+    """(best seconds, last result) over ``repeat`` calls (more while under ``min_time`` total, at most
+    ``max_calls``, default 10 x ``repeat``)."""
+    cap = 10 * repeat if max_calls is None else max(int(max_calls), repeat)
     fastest, out, total, n = math.inf, None, 0.0, 0
-    while n < repeat or (total < min_time and n < 10 * repeat):
+    while n < repeat or (total < min_time and n < cap):
         t = time.perf_counter()
         out = fn()
         dt = time.perf_counter() - t

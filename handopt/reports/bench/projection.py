@@ -26,6 +26,8 @@ from handopt.native.loader import cache_dir
 from handopt.reports.bench.common import GPy, best, gpy_version, part_main, rss_mib
 from handopt.reports.bench.evaluation import template_design
 
+MAX_CALLS = 200   # timed calls of one projector on one set at most (best() while under min_time)
+
 
 def _workloads(fm, quick: bool) -> dict:
     n = 10000 if quick else 20000
@@ -67,14 +69,15 @@ def bench_projection(quick: bool = False) -> dict:
     gpy_map = _gpy_mapping(Yt.numpy(), sd["A"], gamma)
     loads = _workloads(fm, quick)
     rep = 3 if quick else 5
-    # and more repeats while a projector's timed calls total under min_time s (up to 10x rep), so a small
-    # set (the human test set: 4 950 poses, a few ms a call) is not one scheduler hiccup
-    min_time = 0.4 if quick else 0.5
+    # and more repeats while a projector's timed calls total under min_time s (up to MAX_CALLS), so a
+    # small set (the human test set: 4 950 poses, about 5 ms a call: some 100 calls) is not timed in
+    # one slow phase of a shared machine
+    min_time = 0.5
     res = {"n_centres": int(Yt.shape[0]), "dim": int(Yt.shape[1]), "gamma_bc": gamma,
            "projector": type(fp).__name__, "projection_kernel": fp.kernel,
            "fast_build_seconds": build_s, "fast_check_deviation": fp.check_deviation,
            "n_clusters": fp.n_clusters, "tol": fp.tol,
-           "repeats": f"best of {rep} (more while under {min_time} s, at most {10 * rep})", "sets": {}}
+           "repeats": f"best of {rep} (more while under {min_time} s, at most {MAX_CALLS})", "sets": {}}
     # the automatic choice (fastproject.build_checked) against the projectors it chose from
     choice = portable_choice(fp.choice or {})
     alts = {n: a for n, a in projector_candidates(gp).items() if n != choice.get("projector")}
@@ -88,10 +91,10 @@ def bench_projection(quick: bool = False) -> dict:
         fp.project(Yt_, return_bound=True)
         gp.project(Yt_)
         _dense32(Yt_, Yt32, tn32, A32, mean, gamma)
-        t_fast, (X, skipped) = best(lambda: fp.project(Yt_, return_bound=True), rep, min_time)
+        t_fast, (X, skipped) = best(lambda: fp.project(Yt_, return_bound=True), rep, min_time, MAX_CALLS)
         stats = dict(fp.stats)
-        t64, X64 = best(lambda: gp.project(Yt_), rep, min_time)
-        t32, X32 = best(lambda: _dense32(Yt_, Yt32, tn32, A32, mean, gamma), rep, min_time)
+        t64, X64 = best(lambda: gp.project(Yt_), rep, min_time, MAX_CALLS)
+        t32, X32 = best(lambda: _dense32(Yt_, Yt32, tn32, A32, mean, gamma), rep, min_time, MAX_CALLS)
         Xd = dense_project(Yt_, centres, sd["y_mean"], sd["A"], gamma)
         entry = {"n": int(len(Y)), "fast_poses_per_s": len(Y) / t_fast, "dense64_poses_per_s": len(Y) / t64,
                  "dense32_poses_per_s": len(Y) / t32,
@@ -104,7 +107,7 @@ def bench_projection(quick: bool = False) -> dict:
         entry["alternatives"] = {}
         for n, a in alts.items():
             a.project(Yt_)   # warm, untimed (as above)
-            ta, Xa = best(lambda a=a, Y_=Yt_: a.project(Y_), rep, min_time)
+            ta, Xa = best(lambda a=a, Y_=Yt_: a.project(Y_), rep, min_time, MAX_CALLS)
             entry["alternatives"][n] = {"kernel": a.kernel, "poses_per_s": len(Y) / ta, "vs_chosen": t_fast / ta,
                                         "max_dev": float((Xa - X64).abs().max())}
             tot[f"alt_{n}"] += ta
