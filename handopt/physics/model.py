@@ -196,11 +196,16 @@ class HandMJCF:
         ET.indent(self.root)
         return ET.tostring(self.root, encoding="unicode")
 
-    def set_joints(self, m, d, q) -> None:
+    def joint_qadr(self, m) -> np.ndarray:
+        """The driven joints' qpos addresses in the compiled model ``m``, in :attr:`joints` order."""
+        return np.array([int(m.joint(jn).qposadr[0]) for jn in self.joints], int)
+
+    def set_joints(self, m, d, q, qadr=None) -> None:
         """Set the driven joints' positions (``q``, in :attr:`joints` order) in MuJoCo data ``d`` of
-        the compiled model ``m``."""
-        for k, jn in enumerate(self.joints):
-            d.qpos[m.joint(jn).qposadr[0]] = q[k]
+        the compiled model ``m``; ``qadr``: :meth:`joint_qadr` of ``m``, for a caller that sets them
+        often and looks the addresses up once."""
+        a = self.joint_qadr(m) if qadr is None else qadr
+        d.qpos[a] = np.asarray(q, float)[:len(a)]
 
     def ctrl(self, actuation, u) -> np.ndarray:
         """Leader joint angles (the actuators' controls) of actuator values ``u``."""

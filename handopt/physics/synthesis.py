@@ -148,8 +148,7 @@ class Scene:
         self.body = m.body("object").id
         self.geom = m.geom("object_geom").id
         self.qadr = int(m.joint("object_free").qposadr[0])
-        # the driven joints' qpos addresses, in the actuation's row order (HandMJCF.set_joints, looked up once)
-        self._joint_qadr = np.array([int(m.joint(jn).qposadr[0]) for jn in hm.joints], int)
+        self._joint_qadr = hm.joint_qadr(m)   # looked up once: set_hand runs tens of thousands of times
         self.vadr = int(m.joint("object_free").dofadr[0])
         self.hand_geoms = {m.geom(g).id for g in hm.geoms}
         self._hand_ids = np.array(sorted(self.hand_geoms), int)
@@ -184,8 +183,8 @@ class Scene:
 
     # -- posing ---------------------------------------------------------------------------------
     def set_hand(self, u) -> None:
-        q = self.act.coupling @ np.asarray(u, float) + self.act.offsets
-        self.d.qpos[self._joint_qadr] = q[:len(self._joint_qadr)]
+        self.hm.set_joints(self.m, self.d, self.act.coupling @ np.asarray(u, float) + self.act.offsets,
+                           self._joint_qadr)
 
     def set_object(self, pos, R) -> None:
         self.d.qpos[self.qadr:self.qadr + 3] = pos
@@ -516,7 +515,6 @@ def candidates(scene: Scene, gt: GraspType, rng, n: int) -> list[Candidate]:
         scene.close_kinematic(cand, gt)
         if cand.u_start is None:
             continue
-        cand.type_ok = opposition_ok(gt, cand.contacts)
-        out.append(cand)
+        out.append(cand)   # close_kinematic has set its contacts, type_ok and quality
     out.sort(key=lambda c: c.key, reverse=True)
     return out
