@@ -95,8 +95,6 @@ def test_drives_that_cannot_move_and_a_rigid_paddle_hold_nothing():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="not met by the current synthesis (seed 0, 10 trials): the lateral grasp holds "
-                   "in 5/10 (6 needed); small diameter 9/10 and tripod 6/10 are held (docs/concepts/grasps-held.md)")
 def test_michelangelo_holds_its_documented_grip_patterns():
     """Ottobock's Michelangelo grip patterns (Ottobock, "Michelangelo Hand" product information and
     instructions for use, grip patterns: opposition (power) grip, lateral grip (key), tripod /
@@ -104,7 +102,7 @@ def test_michelangelo_holds_its_documented_grip_patterns():
     a tripod or pinch of a small object."""
     from handopt.physics.grasp import grasp_test
 
-    r = grasp_test("michelangelo", grasps=[2, 3, 16, 14, 9], trials=10)
+    r = grasp_test("michelangelo", grasps=[2, 3, 16, 14, 9])   # the standard test (10 to 30 trials)
     held = set(r.table.grasp[r.table.held])
     assert held & {2, 3}, r.table[["grasp", "held_trials", "ci_low"]]
     assert 16 in held, r.table[["grasp", "held_trials", "ci_low"]]
@@ -113,14 +111,12 @@ def test_michelangelo_holds_its_documented_grip_patterns():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="not met by the current synthesis (seed 0, 10 trials): small diameter 2/10, "
-                   "medium wrap 0/10 held; its pinch (tripod 10/10) is held (docs/concepts/grasps-held.md)")
 def test_sensorhand_holds_a_cylinder_and_a_pinch():
     """The SensorHand's one grip is a three-jaw chuck (thumb against index and middle: the
     taxonomy's tripod, 14), so its pinch is the tripod, the palmar pinch (9) or the tip pinch (24)."""
     from handopt.physics.grasp import grasp_test
 
-    r = grasp_test("sensorhand", grasps=[2, 3, 9, 14, 24], trials=10)
+    r = grasp_test("sensorhand", grasps=[2, 3, 9, 14, 24])
     held = set(r.table.grasp[r.table.held])
     assert held & {2, 3} and held & {9, 14, 24}, r.table[["grasp", "held_trials", "ci_low"]]
 

@@ -59,6 +59,42 @@ def test_wilson_interval_values():
     assert wilson(4, 4)[0] > 0.5 > wilson(3, 4)[0]        # the quick subset: all 4 of 4
 
 
+def test_sequential_trials_extend_only_undecided_types_and_keep_the_first_ten(monkeypatch):
+    """The standard test's stages (handopt.physics.grasp, step 5): 10 trials, 10 more while the
+    interval contains the held level, up to 30; trial t keeps its seed (seed, grasp, t)."""
+    from handopt.physics import grasp as G
+    from handopt.physics.objects import grasp_types
+
+    assert [k for k in range(11) if G.undecided(k, 10)] == [1, 2, 3, 4, 5]   # 0/10 and 6/10 decide
+    gt = next(g for g in grasp_types() if g.number == 16)
+    seen = []
+
+    def scripted(pattern):
+        def run_trial(scene, gt, rng, **kw):
+            t = len(seen)
+            seen.append(int(rng.integers(1 << 30)))
+            return {"held": bool(pattern[t]), "palm_pose": None, "quality": 0.0, "penetration_mm": 0.0,
+                    "unstable": False, "shift_mm": float("nan"), "turn_deg": float("nan"), "contacts": {},
+                    "reason": "", "object": scene}
+        return run_trial
+
+    monkeypatch.setattr(G, "Scene", lambda hm, act, obj, ts: obj.name)
+    # held at 10, not held at 10; 5/20 undecided, 5/30 decided at 30; 15/20 held at 20; 15/30 decided at 30
+    cases = {(1,) * 6 + (0,) * 4: 10, (0,) * 10: 10, (1,) * 5 + (0,) * 25: 30,
+             (1,) * 5 + (0,) * 5 + (1,) * 10: 20, (1, 0) * 15: 30}
+    for pattern, n in cases.items():
+        seen.clear()
+        monkeypatch.setattr(G, "run_trial", scripted(pattern))
+        r = G.test_type(None, None, gt, trials=10, seed=7, max_trials=30)
+        assert r["trials"] == n == len(r["runs"]), pattern
+        assert r["held_trials"] == sum(pattern[:n]) and r["held"] == (G.wilson(sum(pattern[:n]), n)[0] >= 0.3)
+        first = list(seen[:10])
+        seen.clear()
+        G.test_type(None, None, gt, trials=10, seed=7)   # the fixed 10-trial test: the same first ten seeds
+        assert seen == first
+    assert G.test_type(None, None, gt, trials=10, seed=7)["trials"] == 10   # without max_trials: exactly 10
+
+
 def test_ferrari_canny_epsilon():
     from handopt.physics.quality import epsilon
 
@@ -113,5 +149,7 @@ def test_grasp_test_refuses_bad_options():
         grasp_test("michelangelo", grasps=[40])
     with pytest.raises(SpecError, match="trials"):
         grasp_test("michelangelo", grasps=[2], trials=0)
+    with pytest.raises(SpecError, match="max_trials"):
+        grasp_test("michelangelo", grasps=[2], max_trials=0)
     with pytest.raises(SpecError, match="timestep"):
         grasp_test("michelangelo", grasps=[2], timestep=0.5)

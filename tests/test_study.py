@@ -255,12 +255,26 @@ def test_front_records_compute_each_front_design_once_and_read_back(monkeypatch)
     assert [R.trial_grasps(study, t[n]) for n in (0, 1, 2, 3)] == [10, 7, None, 13]
     assert R.record_front_capability(study, None) == 3
     assert [R.trial_capability(study, t[n]) for n in (0, 1, 2, 3)] == [0.0, 0.5, None, 1.5]
-    compute("grasps_held", lambda spec, fm: {"grasps_held": 20 + spec, "grasps_held_ids": []})
+    from handopt.physics.grasp import PROTOCOL
+
+    version = {"grasp_protocol": PROTOCOL}
+    compute("grasps_held", lambda spec, fm: {"grasps_held": 20 + spec, "grasps_held_ids": []} | version)
     study2 = optuna.create_study(directions=["maximize", "minimize"])
     for number, (ai, k, own) in enumerate([(10.0, 1, 4), (30.0, 2, None), (20.0, 3, None), (40.0, 3, None)]):
-        attrs = {"ai": ai, "n_actuators": k, "spec": "{}"} | ({} if own is None else {"grasps_held": own})
+        attrs = {"ai": ai, "n_actuators": k, "spec": "{}"} | ({} if own is None else {"grasps_held": own} | version)
         study2.add_trial(optuna.trial.create_trial(values=[ai, k], user_attrs=attrs))
     assert R.record_front_held(study2, None) == 2 and R.record_front_held(study2, None) == 0
     t2 = {x.number: x for x in study2.get_trials()}
     assert [R.trial_held(study2, t2[n]) for n in (0, 1, 2, 3)] == [4, 21, None, 23]
     assert R.trials_table(study2)["grasps_held"].tolist()[:2] == [4, 21]
+    # records of another grasp test version (or of none: before versions) are recomputed, never read
+    study3 = optuna.create_study(directions=["maximize", "minimize"])
+    for ai, k, own in [(10.0, 1, {"grasps_held": 4}), (30.0, 2, {"grasps_held": 5, "grasp_protocol": PROTOCOL - 1})]:
+        study3.add_trial(optuna.trial.create_trial(values=[ai, k], user_attrs={"ai": ai, "n_actuators": k,
+                                                                                "spec": "{}"} | own))
+    study3.set_user_attr("front_held", {"0": {"grasps_held": 9, "grasp_protocol": PROTOCOL - 1}})
+    t3 = {x.number: x for x in study3.get_trials()}
+    assert [R.trial_held(study3, t3[n]) for n in (0, 1)] == [None, None]
+    assert R.record_front_held(study3, None) == 2 and R.record_front_held(study3, None) == 0
+    t3 = {x.number: x for x in study3.get_trials()}
+    assert [R.trial_held(study3, t3[n]) for n in (0, 1)] == [20, 21]

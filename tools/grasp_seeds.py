@@ -2,10 +2,10 @@
 
     python tools/grasp_seeds.py --hands human michelangelo frh4 --seeds 0 1 2 3 4
 
-The seed varies the objects' start poses (handopt.physics.grasp: the unperturbed pose and
-antithetic pairs of perturbations); the figure shows the count of grasps held per hand and seed
-(held in most runs), the power grasps among them, the marginal grasps (runs disagree) and the
-largest change between two seeds.
+The seed varies the synthesis (handopt.physics.grasp: every trial's pre-shapes and object poses);
+the figure shows the count of grasps held per hand and seed (the standard test: 10 trials a type,
+10 more while undecided, up to 30), the power grasps among them, the types still undecided after
+the trials (marginal) and the largest change between two seeds.
 """
 from __future__ import annotations
 
@@ -35,7 +35,10 @@ def main(argv=None) -> int:
                                                "held_ids": [int(g) for g in r.table.grasp[r.table.held]],
                                                "held_trials": {int(g): int(n)
                                                                for g, n in zip(r.table.grasp, r.table.held_trials)},
-                                               "repeats": r.settings["repeats"], "seconds": r.seconds})
+                                               "trials": {int(g): int(n)
+                                                          for g, n in zip(r.table.grasp, r.table.trials)},
+                                               "repeats": r.settings["repeats"], "max_trials": r.settings["max_trials"],
+                                               "seconds": r.seconds})
                 print(h, s, r.n_held, r.n_marginal, r.by_class(), flush=True)
     out = Path(a.output)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -54,12 +57,12 @@ def main(argv=None) -> int:
         ax.plot(seeds, power, "s:", color=f"C{i}", mfc="none", label=f"{h}: power (spread {max(power) - min(power)})")
         if all("marginal" in r for r in rs):
             ax.plot(seeds, [r["marginal"] for r in rs], "x", color=f"C{i}", ms=5, label=f"{h}: marginal")
-    ax.set_xlabel("seed (of the synthesis: pre-shapes, object poses; 10 trials a type)")
+    ax.set_xlabel("seed (of the synthesis: pre-shapes, object poses; 10-30 trials a type)")
     ax.set_ylabel("grasps held (of 33; power of 15)")
     ax.grid(alpha=0.3)
     ax.set_xticks(sorted({r["seed"] for rs in runs.values() for r in rs}))
     ax.set_ylim(-0.5, 33.5)
-    ax.legend(fontsize=7, loc="upper right", ncol=2)
+    ax.legend(fontsize=7, loc="best", ncol=2)
     ax.set_title("Grasps held in physics across seeds", fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=120)

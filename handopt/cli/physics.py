@@ -92,7 +92,7 @@ def cmd_grasp_test(args):
             raise CLIError(f"{flag}: expected a count >= 1, got {v}")
     if args.timestep is not None and not (0.01 <= args.timestep <= 10):
         raise CLIError(f"--timestep: expected milliseconds in 0.01..10, got {args.timestep:g}")
-    trials = args.trials or (grasp.QUICK_TRIALS if args.quick else grasp.TRIALS)
+    trials = args.trials or (grasp.QUICK_TRIALS if args.quick else None)   # None: the standard sequential test
     opts = dict(kw, **_drive_flags(args), seed=args.seed, grasps=_grasp_numbers(args.grasps), trials=trials,
                 candidates=args.candidates or grasp.CANDIDATES,
                 timestep=None if args.timestep is None else args.timestep / 1000.0, workers=max(1, args.workers))
@@ -149,7 +149,8 @@ def register(sub) -> None:
             p.set_defaults(func=cmd_export_mjcf)
         else:
             p.add_argument("--seed", type=int, default=0, help="seeds every trial's grasp synthesis")
-            p.add_argument("--trials", type=int, help="trials per grasp type (default 10)")
+            p.add_argument("--trials", type=int, help="exactly this many trials per grasp type (default: the "
+                           "standard test, 10 a type and 10 more while its interval holds the level, up to 30)")
             p.add_argument("--quick", action="store_true", help="the study subset: 4 trials per type (held when 3 or "
                                                                  "4 hold)")
             p.add_argument("--workers", type=int, default=1, help="processes sharing the grasp types")

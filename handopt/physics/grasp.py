@@ -39,13 +39,21 @@ not scaled to the hand), ``trials`` trials, each from its own seed ``(seed, gras
 4. **Per grasp type**: the held trials' rate with its Wilson score interval (``WILSON_Z``: 95 %); the
    type is **held** when the interval's lower bound is at least ``HELD_LEVEL`` = 0.3: with 95 %
    confidence the hand's own synthesis finds a grasp that holds in at least 30 % of seeded
-   attempts (with 10 trials: 6 or more held).  Why not 0.5: a trial's grasp is the best of a few
-   seeded candidates, not a planner's optimum, and types a hand can do were measured to hold in
-   50-70 % of trials, types it cannot in 0-10 % (README); 0.3 separates the two.  ``grasps_held``
-   counts the held types.
+   attempts.  Why not 0.5: a trial's grasp is the best of a few seeded candidates, not a planner's
+   optimum, and types a hand can do were measured to hold in 50-70 % of trials, types it cannot in
+   0-10 % (README); 0.3 separates the two.  ``grasps_held`` counts the held types.
+5. **Sequential trials** (the standard test, ``trials=None``): ``TRIALS`` (10) trials a type, then,
+   while the interval still contains the level (``ci_low < HELD_LEVEL <= ci_high``: 1 to 5 held of
+   10) another ``TRIALS``, up to ``MAX_TRIALS`` (30).  A type that holds in 0 or 6-10 of its first
+   10 is decided there (0/10: upper bound 0.28; 6/10: lower bound 0.31); a type near the level gets
+   the trials that decide it, so that its verdict no longer turns on one trial of ten (the seed
+   spread of ``grasps_held``).  Trial ``t`` has the seed ``(seed, grasp, t)`` whatever the stage, so
+   the first 10 trials are those of a fixed 10-trial test.  Three looks at the same interval make
+   the 95 % level nominal; the held level, not the confidence, is what the verdict is read against.
+   An explicit ``trials=n`` runs exactly ``n`` (``max_trials`` to extend it).
 
-The cheaper subset for study trials is ``trials=QUICK_TRIALS`` (4; held when 3 or 4 hold: the lower
-bounds of 3/4 and 2/4 are 0.30 and 0.15); its error against the full test is measured in the
+The cheaper subset for study trials is ``trials=QUICK_TRIALS`` (4, fixed; held when 3 or 4 hold: the
+lower bounds of 3/4 and 2/4 are 0.30 and 0.15); its error against the full test is measured in the
 README.  ``workers``: that many forked processes take the grasp types one at a time, each the next
 type when it is free (the hand is built once, before the fork).  The same hand, seed and settings
 give the same table on any number of workers (MuJoCo is deterministic, every trial has its own
@@ -85,13 +93,17 @@ HOOK_DIRECTIONS = ((1, 0, 0),)                   # a hook: toward the fingertips
 MAX_SHIFT = 0.02                                 # m: held when the centre moves at most 2 cm ...
 MAX_TURN_DEG = 20.0                              # ... and the object turns at most 20 deg
 CHECK_EVERY = 5                                  # steps between pose checks
-TRIALS, QUICK_TRIALS = 10, 4
+TRIALS, QUICK_TRIALS = 10, 4                     # trials a type: a stage of the standard test; study trials
+MAX_TRIALS = 30                                  # the standard test's most trials a type (step 5)
 WORKERS = 1                                      # processes (grasp_test(workers=...))
 REPORT_WORKERS = min(2, os.cpu_count() or 1)     # the reports' grasp tests (reproduce, gallery): the same tables
 CANDIDATES = 40                                  # synthesis candidates per trial
 SIMULATE_BEST = 4                                # of them closed in physics
 WILSON_Z = 1.96                                  # 95 % score interval
 HELD_LEVEL = 0.3                                 # a type is held when the interval's lower bound reaches this
+# the test's version, recorded with every study record of grasps held: a record another version made
+# (other contacts, placement or trials) is not read back as this one's (handopt.study.results.recorded)
+PROTOCOL = 2
 
 
 def wilson(k: int, n: int, z: float = WILSON_Z) -> tuple[float, float]:
@@ -259,20 +271,36 @@ def run_trial(scene: Scene, gt, rng, n_candidates: int = CANDIDATES, simulate_be
     return out
 
 
-def test_type(hm, actuation, gt, trials: int = TRIALS, seed: int = 0, timestep=None, scenes=None, **kw) -> dict:
-    """Every trial of grasp type ``gt`` and its rate, Wilson interval and verdict (step 4)."""
+def undecided(k: int, n: int) -> bool:
+    """Does the Wilson interval of ``k`` held in ``n`` still contain the held level (step 5)?"""
+    lo, hi = wilson(k, n)
+    return lo < HELD_LEVEL <= hi
+
+
+def test_type(hm, actuation, gt, trials: int = TRIALS, seed: int = 0, timestep=None, scenes=None,
+              max_trials: int | None = None, **kw) -> dict:
+    """Every trial of grasp type ``gt`` and its rate, Wilson interval and verdict (step 4): ``trials``
+    trials, then ``trials`` more while the type is :func:`undecided`, up to ``max_trials`` (default:
+    ``trials``, no more; step 5)."""
     scenes = scenes if scenes is not None else {}
+    cap = trials if max_trials is None else max(int(max_trials), trials)
     out = []
-    for t in range(trials):
-        obj = gt.objects[t % len(gt.objects)]
-        # a scene per object as the type defines it: one name may come in two sizes or axis orders
-        # (the gelatin box of types 6 and 30), so the key is the whole object, not its name
-        key = (obj.name, obj.shape, tuple(obj.size), float(obj.mass))
-        if key not in scenes:
-            scenes[key] = Scene(hm, actuation, obj, timestep)
-        out.append(run_trial(scenes[key], gt, np.random.default_rng([int(seed), gt.number, t]),
-                             frames=kw.get("frames") if t == 0 else None,
-                             **{k: v for k, v in kw.items() if k != "frames"}))
+    n = trials
+    while True:
+        for t in range(len(out), n):
+            obj = gt.objects[t % len(gt.objects)]
+            # a scene per object as the type defines it: one name may come in two sizes or axis orders
+            # (the gelatin box of types 6 and 30), so the key is the whole object, not its name
+            key = (obj.name, obj.shape, tuple(obj.size), float(obj.mass))
+            if key not in scenes:
+                scenes[key] = Scene(hm, actuation, obj, timestep)
+            out.append(run_trial(scenes[key], gt, np.random.default_rng([int(seed), gt.number, t]),
+                                 frames=kw.get("frames") if t == 0 else None,
+                                 **{k: v for k, v in kw.items() if k != "frames"}))
+        if n >= cap or not undecided(sum(r["held"] for r in out), n):
+            break
+        n = min(n + trials, cap)
+    trials = n
     k = sum(r["held"] for r in out)
     lo, hi = wilson(k, trials)
     shown = next((r for r in out if r["held"]), next((r for r in out if r["palm_pose"] is not None), out[0]))
@@ -355,27 +383,32 @@ def _one_type(number: int):
     """One grasp type in a forked worker (grasp_test with workers > 1): its table row and runs."""
     f = _FORKED
     r = test_type(f["hm"], f["actuation"], f["types"][number], f["trials"], f["seed"], f["timestep"],
-                  f.setdefault("scenes", {}), **f["kw"])
+                  f.setdefault("scenes", {}), f["max_trials"], **f["kw"])
     return r, r.pop("runs")
 
 
 def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, grasps=None, seed: int = 0,
                manifold=None, joint_torque: float | None = None, squeeze_deg: float | None = None,
-               trials: int = TRIALS, candidates: int = CANDIDATES, simulate_best: int = SIMULATE_BEST,
+               trials: int | None = None, max_trials: int | None = None, candidates: int = CANDIDATES,
+               simulate_best: int = SIMULATE_BEST,
                timestep: float | None = None, objects_file=None, frames=None, self_collision: bool = True,
                workers: int = WORKERS, n_samples=None, steps=None, **frame_options) -> GraspTestResult:
     """The grasp test (module docstring) of any hand :func:`handopt.hands.resolve.resolve` reads.
 
-    ``grasps``: grasp numbers (default all 33); ``trials`` per type (10; ``QUICK_TRIALS`` for study
-    trials); ``candidates`` per trial and ``simulate_best`` of them closed in physics;
+    ``grasps``: grasp numbers (default all 33); ``trials`` per type: None, the standard sequential
+    test (``TRIALS`` a stage, up to ``MAX_TRIALS``, module docstring step 5), or exactly that many
+    (``QUICK_TRIALS`` for study trials), extended up to ``max_trials`` while undecided when that is
+    given; ``candidates`` per trial and ``simulate_best`` of them closed in physics;
     ``timestep`` (s, default the model's 2 ms); ``joint_torque`` (N m per driven joint),
     ``squeeze_deg``: the hand kind's drive defaults overridden; ``self_collision``: the digits
     collide with each other (on); ``frames(grasp, model, data, phase)``: called at the start, closed
     and loaded moments of each type's first trial (pictures); ``workers``: processes sharing the
     grasp types (the same table as one process: every trial has its own seed).  ``manifold``, ``n_samples`` and
     ``steps`` are accepted and play no part (the grasp is the hand's own, not the human's posture)."""
+    if trials is None:
+        trials, max_trials = TRIALS, (MAX_TRIALS if max_trials is None else max_trials)
     for nm, v, lo in (("trials", trials, 1), ("candidates", candidates, 1), ("simulate_best", simulate_best, 1),
-                      ("workers", workers, 1)):
+                      ("workers", workers, 1)) + ((("max_trials", max_trials, 1),) if max_trials is not None else ()):
         if not (isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= lo):
             raise SpecError(f"{nm}: expected a whole number >= {lo}, got {v!r}")
     if timestep is not None and not (isinstance(timestep, (int, float)) and 1e-5 <= timestep <= 0.01):
@@ -405,7 +438,8 @@ def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, 
         # scene is reset at every trial, so the table does not depend on which worker ran a type
         _FORKED.clear()
         _FORKED.update(hm=hm, actuation=h.actuation, types={g.number: g for g in types}, trials=trials, seed=seed,
-                       timestep=timestep, kw=dict(n_candidates=candidates, simulate_best=simulate_best))
+                       timestep=timestep, max_trials=max_trials,
+                       kw=dict(n_candidates=candidates, simulate_best=simulate_best))
         try:
             with ProcessPoolExecutor(min(workers, len(types)), mp_context=multiprocessing.get_context("fork")) as ex:
                 for row, rr in ex.map(_one_type, [g.number for g in types]):
@@ -416,13 +450,14 @@ def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, 
         types = []
     for gt in types:
         cb = (lambda m, d, ph, _g=gt.number: frames(_g, m, d, ph)) if frames else None
-        r = test_type(hm, h.actuation, gt, trials, seed, timestep, scenes, n_candidates=candidates,
+        r = test_type(hm, h.actuation, gt, trials, seed, timestep, scenes, max_trials, n_candidates=candidates,
                       simulate_best=simulate_best, frames=cb)
         runs[gt.number] = r.pop("runs")
         rows.append(r)
     t2 = time.perf_counter()
     st = {"kind": kind, "joint_torque_nm": settings.joint_torque, "squeeze_deg": settings.squeeze_deg,
           "trials": int(trials), "repeats": int(trials),   # (repeats: the former name, read by the bench)
+          "max_trials": int(max(trials, max_trials or trials)),
           "candidates": int(candidates), "simulate_best": int(simulate_best),
           "hold_s": HOLD_S, "max_shift_mm": 1000 * MAX_SHIFT, "max_turn_deg": MAX_TURN_DEG,
           "load_factor": LOAD_FACTOR, "held_level": HELD_LEVEL, "wilson_z": WILSON_Z,

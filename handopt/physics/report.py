@@ -18,6 +18,11 @@ def _parts(contacts: dict) -> str:
     return ", ".join(f"{k} {v}" for k, v in sorted(contacts.items())) if contacts else "-"
 
 
+def _trials(s: dict) -> str:
+    n, top = s["trials"], s.get("max_trials", s["trials"])
+    return f"{n} trials" if top <= n else f"{n} trials a type, {n} more while undecided, up to {top}"
+
+
 def format_table(res: GraspTestResult) -> str:
     """Per grasp type: held trials, rate and Wilson interval, verdict, quality, the contacts by part
     and the palm pose of a held (else the first closed) trial, penetration at start, unstable runs."""
@@ -32,7 +37,7 @@ def format_table(res: GraspTestResult) -> str:
     cls = ", ".join(f"{k} {v['held']}/{v['of']}" for k, v in sorted(res.by_class().items()))
     s = res.settings
     lines.append(f"{res.hand}: {res.n_held} of {res.n_grasps} grasp types held ({cls}): held when the 95 % Wilson "
-                 f"interval's lower bound reaches {HELD_LEVEL:g} over {s['trials']} trials; {res.n_marginal} "
+                 f"interval's lower bound reaches {HELD_LEVEL:g} over {_trials(s)}; {res.n_marginal} "
                  f"undecided; {res.n_unstable} runs diverged; largest penetration at start "
                  f"{res.max_penetration_mm:.2f} mm; seed {res.seed}, {res.seconds:.1f} s")
     return "\n".join(lines)

@@ -8,9 +8,13 @@ frame (equivalently, a palm pose around the object), both drawn from the trial's
    fingers (the pad: two distal capsule radii below the nail point, on the nail normal), side
    opposition between VF1's pad and the nearest side of VF2's distal segment, each centred between
    the two; palm opposition against the palm's palmar face (the palm box), shifted over the palm by
-   a seeded offset.  The object's size across the grasp lies along the opposition axis; its roll
-   about that axis is seeded (palm opposition: a long object's axis across the palm, +-20 deg
-   normal; pad and side: uniform).
+   a seeded offset (along the palm as far as the VF2 pads reach at ``u*``, where that is beyond the
+   palm box: the object between a jaw hand's digits, not only on its palm).  The object's size
+   across the grasp lies along the opposition axis; its roll about that axis is seeded (palm
+   opposition: a long object's axis across the palm, +-20 deg normal; pad and side: uniform).
+   Its contacts with the hand are stiff (``OBJECT_SOLREF``, ``OBJECT_SOLIMP``: in the closed grasp
+   a squeezing digit stays within about half a millimetre of the surface, where MuJoCo's default
+   softness let it sit several millimetres inside).
 2. **Standoff and start without penetration.**  The object moves away from the palm (the
    approach axis, palm -z) until the open hand (:func:`handopt.physics.model.open_actuators`) is
    clear of it (:meth:`Scene.start`); the hand then starts on the straight line from the open
@@ -67,7 +71,20 @@ SIDE_COS = 0.5             # a side contact's normal within 60 deg of the palm's
 PALM_ROLL_SD_DEG = 20.0    # palm opposition: a long object's axis across the palm, this spread
 PALM_SHIFT = (-0.6, 0.6)   # palm opposition: offset across the palm (y), fractions of the palm box half width;
 PALM_REACH_HL = 0.1        # along it (x): from half the palm box behind its centre to this x hand length beyond its end
+                           # (or to the VF2 pads at the pre-shape, where further)
 OBJECT_CONDIM = 4          # object contacts: sliding and torsional friction
+# Hand-object contacts' softness (MuJoCo solref: time constant s, damping ratio; solimp: impedance
+# d0, dwidth, width m), the object geom's by its priority; hand-hand contacts keep MuJoCo's
+# defaults.  With the defaults (0.02 s; 0.9, 0.95, 0.001) the squeezing drives sat deep in the
+# released object of the closed grasp, the state the hold test starts from (deepest penetration,
+# median over the simulated candidates of seed 0: Michelangelo medium wrap 7.6 mm, human model
+# lateral 8.9 mm); with these 0.24 and 0.56 mm (measured).  0.004 s is twice the 2 ms step, the
+# stiffest time constant MuJoCo's documentation advises (at least two time steps); an impedance
+# near 1 makes the contact nearly hard.  (While the object is held in place during the closing, a
+# fingertip still goes 2-4 mm into a thin key: the hold resets the object, which the contact
+# cannot push back.)
+OBJECT_SOLREF = (0.004, 1.0)
+OBJECT_SOLIMP = (0.95, 0.99, 0.001)
 
 
 def _unit(v):
@@ -139,7 +156,8 @@ class Scene:
         ET.SubElement(b, "freejoint", name="object_free")
         ET.SubElement(b, "geom", name="object_geom", type={"disc": "cylinder"}.get(obj.shape, obj.shape),
                       size=fmt(obj.size), mass=f"{obj.mass:.9g}", contype="0", conaffinity="1",
-                      condim=str(OBJECT_CONDIM), friction=fmt(FRICTION), rgba="0.3 0.5 0.8 1")
+                      condim=str(OBJECT_CONDIM), friction=fmt(FRICTION), priority="1",
+                      solref=fmt(OBJECT_SOLREF), solimp=fmt(OBJECT_SOLIMP), rgba="0.3 0.5 0.8 1")
         self.m = mujoco.MjModel.from_xml_string(ET.tostring(root, encoding="unicode"))
         if timestep is not None:
             self.m.opt.timestep = float(timestep)
@@ -283,8 +301,12 @@ class Scene:
             else:
                 b = rot(n, math.radians(rng.normal(0.0, PALM_ROLL_SD_DEG))) @ np.array([0.0, 1.0, 0.0])
                 R = object_axes(obj, n, b)
-            shift = np.array([rng.uniform(-0.5 * half[0], half[0] + PALM_REACH_HL * self.HL),
-                              rng.uniform(*PALM_SHIFT) * half[1], 0.0])
+            # along the palm: from half the palm box behind its centre to its end plus PALM_REACH_HL, or
+            # as far as the VF2 fingers' pads reach at the pre-shape where that is further (a hand
+            # whose digits hold an object out beyond a short palm, between jaws)
+            vf2 = [k for k in gt.vf2] or [1]
+            reach = max(half[0] + PALM_REACH_HL * self.HL, float(np.mean([self._pad(k)[0] for k in vf2])) - face[0])
+            shift = np.array([rng.uniform(-0.5 * half[0], reach), rng.uniform(*PALM_SHIFT) * half[1], 0.0])
             c = face + shift + (support(obj, R, n) + START_CLEARANCE + 1e-4) * n
             return c, R
         vf1 = gt.vf1 or (0,)

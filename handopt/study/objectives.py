@@ -29,7 +29,7 @@ from handopt.hands.reference import human
 from handopt.measures.capability import capability
 from handopt.measures.evaluate import Score, score_model
 from handopt.measures.reach import grasp_reach
-from handopt.physics.grasp import QUICK_TRIALS, grasp_test
+from handopt.physics.grasp import PROTOCOL, QUICK_TRIALS, grasp_test
 
 REACH_OPTIONS = {"n_samples": 20000, "steps": 100}   # grasp reach of a study trial (handopt.measures.reach defaults)
 
@@ -63,9 +63,11 @@ def held_scores(spec, manifold, model: HandModel | None = None, seed: int = 0, n
     """``grasps_held``: how many of the 33 grasp types the design keeps in the MuJoCo grasp test
     (:func:`handopt.physics.grasp.grasp_test` with :data:`HELD_OPTIONS`: the quick subset, about
     half a minute to two minutes a hand on 2 cores), and their numbers (``grasps_held_ids``); the
-    study's ``n_samples`` plays no part."""
+    study's ``n_samples`` plays no part; ``grasp_protocol``: the test's version
+    (:data:`handopt.physics.grasp.PROTOCOL`), so that a record of another version is not read as this one's."""
     r = grasp_test(spec, manifold=manifold, seed=seed, **HELD_OPTIONS)
-    return {"grasps_held": r.n_held, "grasps_held_ids": [int(g) for g in r.table.grasp[r.table.held]]}
+    return {"grasps_held": r.n_held, "grasps_held_ids": [int(g) for g in r.table.grasp[r.table.held]],
+            "grasp_protocol": PROTOCOL}
 
 
 # -- capability AI (handopt.measures.capability) --------------------------------------------------------

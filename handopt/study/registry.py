@@ -30,6 +30,7 @@ from typing import Callable, Literal
 from handopt.core.chain import HandModel
 from handopt.errors import HandoptError
 from handopt.measures.evaluate import Score
+from handopt.physics.grasp import PROTOCOL as GRASP_PROTOCOL
 from handopt.study import objectives
 
 
@@ -47,6 +48,8 @@ class Measure:
     column: bool = True          # a column of trial tables and front summaries
     description: str = ""
     front: str | None = None     # the study user attribute of its front record (results.record_front)
+    version_key: str | None = None   # a record of it counts only where this key of the same record ...
+    version: int | None = None       # ... equals this (the grasp test's protocol)
 
     @property
     def objective(self) -> bool:
@@ -85,11 +88,14 @@ MEASURES: dict[str, Measure] = {m.name: m for m in (
             front="front_grasps",
             description="the numbers of the grasp types reached"),
     Measure("grasps_held", "grasps held", "grasps", "maximize", _HELD, on_request=True, kind=int,
-            front="front_held",
+            front="front_held", version_key="grasp_protocol", version=GRASP_PROTOCOL,
             description="grasp types whose object the hand keeps in the MuJoCo grasp test (handopt.physics)"),
     Measure("grasps_held_ids", "grasps held (numbers)", "", None, _HELD, on_request=True, kind=list, column=False,
-            front="front_held",
+            front="front_held", version_key="grasp_protocol", version=GRASP_PROTOCOL,
             description="the numbers of the grasp types held"),
+    Measure("grasp_protocol", "grasp test version", "", None, _HELD, on_request=True, kind=int, column=False,
+            front="front_held",
+            description="the grasp test's version that recorded grasps held (handopt.physics.grasp.PROTOCOL)"),
     Measure("recon_median", "median reconstruction error", "", None, _SCORE,
             description="median reconstruction error of the samples (hypercube-scaled pose units)"),
     Measure("faithful_fraction", "faithful fraction", "", None, _SCORE, column=False,

@@ -181,12 +181,19 @@ FRONT_MEASURES = ("grasps_reached", "ai_capability", "capability_auc", "grasps_h
 def recorded(study, trial, key: str, attr: str | None = None):
     """A measure of a trial's design: its own user attribute ``key``, else the study's front record
     ``attr`` (default: the record the measure's registry entry names, :func:`record_front`); None
-    when neither has it."""
-    v = trial.user_attrs.get(key)
+    when neither has it, or when the record is of another version than the measure's
+    (``version_key``: grasps held recorded by another grasp test protocol are recomputed, not read)."""
+    m = registry.MEASURES.get(key)
+
+    def current(rec) -> bool:
+        return m is None or m.version_key is None or rec.get(m.version_key) == m.version
+
+    v = trial.user_attrs.get(key) if current(trial.user_attrs) else None
     if v is None:
-        attr = attr or registry.get(key).front
+        attr = attr or (m.front if m is not None else None)
         if attr is not None:
-            v = ((study.user_attrs.get(attr) or {}).get(str(trial.number)) or {}).get(key)
+            rec = (study.user_attrs.get(attr) or {}).get(str(trial.number)) or {}
+            v = rec.get(key) if current(rec) else None
     return v
 
 
