@@ -142,6 +142,35 @@ def test_candidates_start_clear_of_the_object_and_never_penetrate():
                 assert min(d) >= START_CLEARANCE - 1e-9, (hand, g)
 
 
+def test_palm_placement_reaches_the_vf2_pads_and_contacts_are_stiff():
+    """Palm opposition: the object's centre along the palm lies between half the palm box behind its
+    centre and the farther of the box's end + PALM_REACH_HL and the VF2 pads at the pre-shape, so a
+    jaw hand (the SensorHand's palm box is 11 mm long) gets objects between its digits; the object
+    geom's contacts take its stiff solref / solimp (its priority over the hand's geoms)."""
+    from handopt.physics.model import hand_mjcf, physics_hand
+    from handopt.physics.objects import load_table
+    from handopt.physics.synthesis import OBJECT_SOLIMP, OBJECT_SOLREF, PALM_REACH_HL, Scene
+
+    t = load_table()
+    h, _ = physics_hand("sensorhand")
+    sc = Scene(hand_mjcf("sensorhand", self_collision=True), h.actuation, t[2].objects[0])
+    rng = np.random.default_rng(3)
+    beyond = 0
+    for _ in range(200):
+        u = sc.lo + rng.random(len(sc.lo)) * (sc.hi - sc.lo)
+        c, _R = sc.place(t[2], u, rng)
+        face, half = sc._palm_face()
+        pads = float(np.mean([sc._pad(k)[0] for k in t[2].vf2])) - face[0]
+        top = max(half[0] + PALM_REACH_HL * sc.HL, pads)
+        x = c[0] - face[0]
+        assert -0.5 * half[0] - 1e-9 <= x <= top + 1e-9
+        beyond += x > half[0] + PALM_REACH_HL * sc.HL
+    assert beyond > 50   # most draws lie past the former limit, out between the jaws
+    assert tuple(sc.m.geom_solref[sc.geom]) == pytest.approx(OBJECT_SOLREF)
+    assert tuple(sc.m.geom_solimp[sc.geom][:3]) == pytest.approx(OBJECT_SOLIMP)
+    assert sc.m.geom_priority[sc.geom] > max(sc.m.geom_priority[g] for g in sc.hand_geoms)
+
+
 def test_grasp_test_refuses_bad_options():
     from handopt.physics.grasp import grasp_test
 

@@ -48,7 +48,7 @@ def main(argv=None) -> int:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    fig, ax = plt.subplots(figsize=(6.5, 4.4))
     for i, (h, rs) in enumerate(runs.items()):
         seeds = [r["seed"] for r in rs]
         held = [r["held"] for r in rs]
@@ -62,7 +62,7 @@ def main(argv=None) -> int:
     ax.grid(alpha=0.3)
     ax.set_xticks(sorted({r["seed"] for rs in runs.values() for r in rs}))
     ax.set_ylim(-0.5, 33.5)
-    ax.legend(fontsize=7, loc="best", ncol=2)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3)   # below: clear of the points
     ax.set_title("Grasps held in physics across seeds", fontsize=10)
     fig.tight_layout()
     fig.savefig(out, dpi=120)
