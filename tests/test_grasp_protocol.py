@@ -182,3 +182,16 @@ def test_grasp_test_refuses_bad_options():
         grasp_test("michelangelo", grasps=[2], max_trials=0)
     with pytest.raises(SpecError, match="timestep"):
         grasp_test("michelangelo", grasps=[2], timestep=0.5)
+
+
+def test_grasp_test_help_names_the_defaults_it_runs():
+    """The command's help gives the synthesis's real candidate count and the sequential trials."""
+    import argparse
+
+    from handopt.cli import build_parser
+    from handopt.physics.grasp import CANDIDATES, MAX_TRIALS, TRIALS
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    text = " ".join(sub.choices["grasp-test"].format_help().split())
+    assert f"synthesis candidates per trial (default {CANDIDATES})" in text
+    assert f"{TRIALS} a type" in text and f"up to {MAX_TRIALS}" in text

@@ -154,7 +154,7 @@ def register(sub) -> None:
             p.add_argument("--quick", action="store_true", help="the study subset: 4 trials per type (held when 3 or "
                                                                  "4 hold)")
             p.add_argument("--workers", type=int, default=1, help="processes sharing the grasp types")
-            p.add_argument("--candidates", type=int, help="synthesis candidates per trial (default 16)")
+            p.add_argument("--candidates", type=int, help="synthesis candidates per trial (default 40)")
             p.add_argument("--timestep", type=float, help="simulation time step in ms (default 2)")
             p.add_argument("--grasps", help="grasp numbers to test, comma-separated (default: all 33)")
             p.add_argument("--runs", action="store_true", help="--json: every trial's record too")

@@ -40,8 +40,10 @@ not scaled to the hand), ``trials`` trials, each from its own seed ``(seed, gras
    type is **held** when the interval's lower bound is at least ``HELD_LEVEL`` = 0.3: with 95 %
    confidence the hand's own synthesis finds a grasp that holds in at least 30 % of seeded
    attempts.  Why not 0.5: a trial's grasp is the best of a few seeded candidates, not a planner's
-   optimum, and types a hand can do were measured to hold in 50-70 % of trials, types it cannot in
-   0-10 % (README); 0.3 separates the two.  ``grasps_held`` counts the held types.
+   optimum.  The level was set where the former protocol's rates had a gap (types a hand could do
+   50-70 %, types it could not 0-10 %); under this one a hand's rates spread over the whole range
+   (docs/concepts/grasps-held.md, ten seeds), so 0.3 is a documented convention, not a gap in the
+   data.  ``grasps_held`` counts the held types.
 5. **Sequential trials** (the standard test, ``trials=None``): ``TRIALS`` (10) trials a type, then,
    while the interval still contains the level (``ci_low < HELD_LEVEL <= ci_high``: 1 to 5 held of
    10) another ``TRIALS``, up to ``MAX_TRIALS`` (30).  A type that holds in 0 or 6-10 of its first
