@@ -95,6 +95,33 @@ def test_sequential_trials_extend_only_undecided_types_and_keep_the_first_ten(mo
     assert G.test_type(None, None, gt, trials=10, seed=7)["trials"] == 10   # without max_trials: exactly 10
 
 
+def test_count_spread_follows_the_sequential_rule():
+    """count_spread draws each type's trials and decides them by the test's own stopping rule
+    (next_stage, which test_type uses): rates of 0 and 1 never change verdict; a type at the level
+    changes between seeds; a larger cap narrows the band that can fall either way."""
+    from handopt.physics import grasp as G
+
+    # the rule: 10, 10 more while the interval holds the level, up to the cap
+    assert G.next_stage(0, 10, 10, 30) is None and G.next_stage(6, 10, 10, 30) is None
+    assert G.next_stage(3, 10, 10, 30) == 20 and G.next_stage(9, 30, 10, 30) is None
+    assert G.next_stage(9, 30, 10, 60) == 40 and G.next_stage(9, 20, 10, 25) == 25
+    sure = G.count_spread([0.0] * 10 + [1.0] * 20, repeats=20)
+    assert sure["mean_spread"] == 0 and sure["mean_count"] == 20 and sure["spread_at_most_2"] == 1.0
+    assert sure["trials_a_seed"] == 300           # every type decided at its first 10 trials
+    edge = G.count_spread([0.45] * 8, repeats=100)
+    assert edge["mean_spread"] >= 2 and 0 < edge["mean_count"] < 8 and sum(edge["spreads"].values()) == 100
+    # a type at 0.6: held in most seeds with 30 trials at most, in nearly all with 200
+    at30, at200 = (G.count_spread([0.6] * 8, cap=cap, repeats=50)["mean_count"] for cap in (30, 200))
+    assert 7.0 < at30 < 7.9 and at200 > 7.95
+    assert G.count_spread([0.3], repeats=5, rng=np.random.default_rng(3)) == \
+        G.count_spread([0.3], repeats=5, rng=np.random.default_rng(3))
+    for bad, field in (([1.2], "rates"), ([[0.5]], "rates")):
+        with pytest.raises(SpecError, match=field):
+            G.count_spread(bad)
+    with pytest.raises(SpecError, match="cap"):
+        G.count_spread([0.5], cap=0)
+
+
 def test_ferrari_canny_epsilon():
     from handopt.physics.quality import epsilon
 

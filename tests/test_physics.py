@@ -149,6 +149,8 @@ def test_cli_export_mjcf_and_grasp_test(tmp_path, capsys):
     assert d["n_grasps"] == 1 and d["grasps"][0]["grasp"] == 2 and (tmp_path / "g.png").exists()
     row = d["grasps"][0]
     assert row["trials"] == 2 and len(row["runs"]) == 2 and 0 <= row["held_trials"] <= 2
+    # the rate sum: the held trials' share, summed over the types (one type here)
+    assert d["held_rate_sum"] == pytest.approx(row["held_trials"] / 2)
     assert row["penetration_mm"] == 0.0 and d["grasps_held"] == int(row["held"])
     assert d["settings"]["self_collision"] is True and d["settings"]["hold_s"] >= 1.0
     assert main(["grasp-test", "sensorhand", "--grasps", "2", "--trials", "1"]) == 0
@@ -357,7 +359,10 @@ def test_score_with_physics_reports_the_grasp_test(capsys, monkeypatch):
     # the command line's --physics runs the library's grasp test (here on the subset) and prints its count
     monkeypatch.setattr(api, "physics_grasp_test", functools.partial(api.physics_grasp_test, **SUBSET))
     main(["score", "michelangelo", "--samples", "2000", "--seed", "1", "--physics"])
-    assert f"grasps held in physics: {ref.n_held} of {len(SUBSET['grasps'])}" in capsys.readouterr().out
+    text = capsys.readouterr().out
+    assert f"grasps held in physics: {ref.n_held} of {len(SUBSET['grasps'])}" in text
+    rates = [g["held_trials"] / g["trials"] for g in ref.as_dict()["grasps"]]
+    assert ref.rate_sum == pytest.approx(sum(rates)) and f"rates sum {sum(rates):.2f}" in text
     assert main(["score", "random", "--physics"]) == 2
     assert "score --physics: 'random' is no hand" in capsys.readouterr().err
 

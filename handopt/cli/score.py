@@ -45,7 +45,8 @@ def _score_text(res: dict, r) -> list[str]:
         t = res["grasp_test"]
         cls = ", ".join(f"{k} {v['held']}/{v['of']}" for k, v in sorted(t["by_class"].items()))
         lines.append(f"grasps held in physics: {t['grasps_held']} of {t['n_grasps']} ({cls}; "
-                     f"{t['grasps_marginal']} marginal), seed {t['seed']} (the table: handopt grasp-test)")
+                     f"{t['grasps_marginal']} marginal; rates sum {t['held_rate_sum']:.2f}), seed {t['seed']} "
+                     "(the table: handopt grasp-test)")
     return lines
 
 

@@ -43,7 +43,8 @@ not scaled to the hand), ``trials`` trials, each from its own seed ``(seed, gras
    optimum.  The level was set where the former protocol's rates had a gap (types a hand could do
    50-70 %, types it could not 0-10 %); under this one a hand's rates spread over the whole range
    (docs/concepts/grasps-held.md, ten seeds), so 0.3 is a documented convention, not a gap in the
-   data.  ``grasps_held`` counts the held types.
+   data.  ``grasps_held`` counts the held types; ``held_rate_sum`` (:attr:`GraspTestResult.rate_sum`)
+   sums the rates, the types one attempt holds on average, which no threshold splits.
 5. **Sequential trials** (the standard test, ``trials=None``): ``TRIALS`` (10) trials a type, then,
    while the interval still contains the level (``ci_low < HELD_LEVEL <= ci_high``: 1 to 5 held of
    10) another ``TRIALS``, up to ``MAX_TRIALS`` (30).  A type that holds in 0 or 6-10 of its first
@@ -279,6 +280,52 @@ def undecided(k: int, n: int) -> bool:
     return lo < HELD_LEVEL <= hi
 
 
+def next_stage(k: int, n: int, stage: int, cap: int) -> int | None:
+    """The sequential test's stopping rule (step 5): after ``k`` held of ``n`` trials, the number of
+    trials to run to (``stage`` more, at most ``cap``), or None when the type is decided or at the cap."""
+    if n >= cap or not undecided(k, n):
+        return None
+    return min(n + stage, cap)
+
+
+def count_spread(rates, seeds: int = 10, stage: int = TRIALS, cap: int = MAX_TRIALS, repeats: int = 200,
+                 rng=None) -> dict:
+    """What the sequential test's count of held types does over ``seeds`` seeds for a hand whose
+    types hold with the true rates ``rates``: each type's trials drawn as Bernoulli trials and decided
+    by :func:`next_stage`, ``repeats`` times.  Returns the mean count, the mean and the distribution
+    of its spread (largest minus smallest over the seeds), the share of repeats whose spread is at
+    most two, and the mean trials a seed.  A type whose rate lies near the level is held at some
+    seeds and not at others however the trials are drawn; this says how much of the measured seed
+    spread that explains and what ``cap`` would narrow it (docs/concepts/grasps-held.md)."""
+    p = np.asarray(rates, float)
+    if p.ndim != 1 or not np.all((p >= 0) & (p <= 1)):
+        raise SpecError(f"rates: expected one rate in 0..1 per grasp type, got {rates!r}")
+    for nm, v in (("seeds", seeds), ("stage", stage), ("cap", cap), ("repeats", repeats)):
+        if not (isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= 1):
+            raise SpecError(f"{nm}: expected a whole number >= 1, got {v!r}")
+    rng = rng if rng is not None else np.random.default_rng(0)
+    spreads, counts, trials = [], [], []
+    for _ in range(repeats):
+        c = []
+        for _s in range(seeds):
+            held = 0
+            for pi in p:
+                n, k = stage, int(rng.binomial(stage, pi))
+                while (m := next_stage(k, n, stage, max(cap, stage))) is not None:
+                    k += int(rng.binomial(m - n, pi))
+                    n = m
+                held += wilson(k, n)[0] >= HELD_LEVEL
+                trials.append(n)
+            c.append(held)
+        counts += c
+        spreads.append(max(c) - min(c))
+    sp = np.asarray(spreads)
+    return {"mean_count": float(np.mean(counts)), "mean_spread": float(sp.mean()),
+            "spread_at_most_2": float(np.mean(sp <= 2)),
+            "spreads": {int(v): int(n) for v, n in zip(*np.unique(sp, return_counts=True))},
+            "trials_a_seed": float(np.sum(trials) / (repeats * seeds))}
+
+
 def test_type(hm, actuation, gt, trials: int = TRIALS, seed: int = 0, timestep=None, scenes=None,
               max_trials: int | None = None, **kw) -> dict:
     """Every trial of grasp type ``gt`` and its rate, Wilson interval and verdict (step 4): ``trials``
@@ -299,10 +346,10 @@ def test_type(hm, actuation, gt, trials: int = TRIALS, seed: int = 0, timestep=N
             out.append(run_trial(scenes[key], gt, np.random.default_rng([int(seed), gt.number, t]),
                                  frames=kw.get("frames") if t == 0 else None,
                                  **{k: v for k, v in kw.items() if k != "frames"}))
-        if n >= cap or not undecided(sum(r["held"] for r in out), n):
+        n = next_stage(sum(r["held"] for r in out), n, trials, cap)
+        if n is None:
             break
-        n = min(n + trials, cap)
-    trials = n
+    trials = len(out)
     k = sum(r["held"] for r in out)
     lo, hi = wilson(k, trials)
     shown = next((r for r in out if r["held"]), next((r for r in out if r["palm_pose"] is not None), out[0]))
@@ -342,6 +389,15 @@ class GraspTestResult:
         return int(self.table["marginal"].sum())
 
     @property
+    def rate_sum(self) -> float:
+        """The held rates summed over the types: how many types one attempt of the hand's synthesis
+        holds on average (step 4), the success rate the field's grasp benchmarks report, times the
+        number of types.  Unlike :attr:`n_held`, a verdict per type, it has no threshold for a rate
+        near the level to fall either side of: over ten seeds it moves by less than two types where
+        the count moves by three or four (docs/concepts/grasps-held.md)."""
+        return float(self.table["rate"].sum()) if len(self.table) else 0.0
+
+    @property
     def n_unstable(self) -> int:
         return int(self.table["unstable_runs"].sum())
 
@@ -370,6 +426,7 @@ class GraspTestResult:
                             for k, v in x.items()} for x in self.runs.get(int(r["grasp"]), [])]
             rows.append(row)
         return {"hand": self.hand, "grasps_held": self.n_held, "grasps_marginal": self.n_marginal,
+                "held_rate_sum": round(self.rate_sum, 4),
                 "unstable_runs": self.n_unstable, "max_penetration_mm": self.max_penetration_mm,
                 "n_grasps": self.n_grasps, "by_class": self.by_class(), "seed": self.seed, "settings": self.settings,
                 "seconds": round(self.seconds, 3), "timings": {k: round(v, 3) for k, v in self.timings.items()},

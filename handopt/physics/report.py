@@ -38,7 +38,8 @@ def format_table(res: GraspTestResult) -> str:
     s = res.settings
     lines.append(f"{res.hand}: {res.n_held} of {res.n_grasps} grasp types held ({cls}): held when the 95 % Wilson "
                  f"interval's lower bound reaches {HELD_LEVEL:g} over {_trials(s)}; {res.n_marginal} "
-                 f"undecided; {res.n_unstable} runs diverged; largest penetration at start "
+                 f"undecided; the rates sum to {res.rate_sum:.2f} (types one attempt holds on average); "
+                 f"{res.n_unstable} runs diverged; largest penetration at start "
                  f"{res.max_penetration_mm:.2f} mm; seed {res.seed}, {res.seconds:.1f} s")
     return "\n".join(lines)
 
