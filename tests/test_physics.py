@@ -463,3 +463,31 @@ def test_a_type_is_tested_on_its_own_object_whatever_ran_before_it():
         return json.dumps(r["runs"], sort_keys=True, default=str)
 
     assert same(alone) == same(after)
+
+
+def test_a_diverged_run_is_counted_not_printed(tmp_path, monkeypatch, capfd):
+    """While the grasp test runs, MuJoCo's warnings reach neither stderr nor a MUJOCO_LOG.TXT in the
+    working directory; the run is still counted as diverged (the data's warning counters); the
+    former handler comes back after."""
+    from handopt.physics import grasp as G
+
+    monkeypatch.chdir(tmp_path)
+    m = mujoco.MjModel.from_xml_string("<mujoco><worldbody><body><freejoint/><geom size='.1'/></body>"
+                                       "</worldbody></mujoco>")
+    mine = []
+    mujoco.set_mju_user_warning(mine.append)
+    try:
+        with G.counted_warnings():
+            d = mujoco.MjData(m)
+            d.qvel[:] = np.nan
+            mujoco.mj_step(m, d)
+            assert G._warnings(d) == 1
+        assert mujoco.get_mju_user_warning() is not None and not mine
+        d = mujoco.MjData(m)   # after the test: the former handler sees the next warning
+        d.qvel[:] = np.nan
+        mujoco.mj_step(m, d)
+        assert mine and "QVEL" in mine[0]
+    finally:
+        mujoco.set_mju_user_warning(None)
+    err = capfd.readouterr()
+    assert "unstable" not in err.err + err.out and not (tmp_path / "MUJOCO_LOG.TXT").exists()

@@ -64,6 +64,7 @@ seed, a scene is reset at every candidate).
 """
 from __future__ import annotations
 
+import contextlib
 import math
 import multiprocessing
 import os
@@ -132,6 +133,21 @@ def _turn(qa, qb, shape: str) -> float:
         return math.degrees(math.acos(max(-1.0, min(1.0, c))))
     c = (np.trace(A.T @ B) - 1) / 2
     return math.degrees(math.acos(max(-1.0, min(1.0, c))))
+
+
+@contextlib.contextmanager
+def counted_warnings():
+    """MuJoCo's warnings unprinted while the test runs: a diverged run (bad acceleration, velocity or
+    position) is read from the data's warning counters, which MuJoCo keeps whatever the handler, and
+    counted in ``unstable_runs``; its default handler would also print every such message to stderr
+    and append it to ``MUJOCO_LOG.TXT`` in the working directory.  The former handler comes back
+    after (forked workers inherit this one)."""
+    before = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(lambda message: None)
+    try:
+        yield
+    finally:
+        mujoco.set_mju_user_warning(before)
 
 
 def _warnings(d) -> int:
@@ -491,28 +507,30 @@ def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, 
     t1 = time.perf_counter()
     rows, runs = [], {}
     scenes: dict = {}
-    if workers > 1 and len(types) > 1 and frames is None:
-        # one task a type, handed to whichever worker is free (types differ several-fold in cost); the
-        # hand is built once here and reaches the workers by fork.  Every trial has its own seed and a
-        # scene is reset at every trial, so the table does not depend on which worker ran a type
-        _FORKED.clear()
-        _FORKED.update(hm=hm, actuation=h.actuation, types={g.number: g for g in types}, trials=trials, seed=seed,
-                       timestep=timestep, max_trials=max_trials,
-                       kw=dict(n_candidates=candidates, simulate_best=simulate_best))
-        try:
-            with ProcessPoolExecutor(min(workers, len(types)), mp_context=multiprocessing.get_context("fork")) as ex:
-                for row, rr in ex.map(_one_type, [g.number for g in types]):
-                    rows.append(row)
-                    runs[row["grasp"]] = rr
-        finally:
+    with counted_warnings():   # a diverged run is counted, not printed
+        if workers > 1 and len(types) > 1 and frames is None:
+            # one task a type, handed to whichever worker is free (types differ several-fold in cost); the
+            # hand is built once here and reaches the workers by fork.  Every trial has its own seed and a
+            # scene is reset at every trial, so the table does not depend on which worker ran a type
             _FORKED.clear()
-        types = []
-    for gt in types:
-        cb = (lambda m, d, ph, _g=gt.number: frames(_g, m, d, ph)) if frames else None
-        r = test_type(hm, h.actuation, gt, trials, seed, timestep, scenes, max_trials, n_candidates=candidates,
-                      simulate_best=simulate_best, frames=cb)
-        runs[gt.number] = r.pop("runs")
-        rows.append(r)
+            _FORKED.update(hm=hm, actuation=h.actuation, types={g.number: g for g in types}, trials=trials, seed=seed,
+                           timestep=timestep, max_trials=max_trials,
+                           kw=dict(n_candidates=candidates, simulate_best=simulate_best))
+            try:
+                fork = multiprocessing.get_context("fork")
+                with ProcessPoolExecutor(min(workers, len(types)), mp_context=fork) as ex:
+                    for row, rr in ex.map(_one_type, [g.number for g in types]):
+                        rows.append(row)
+                        runs[row["grasp"]] = rr
+            finally:
+                _FORKED.clear()
+            types = []
+        for gt in types:
+            cb = (lambda m, d, ph, _g=gt.number: frames(_g, m, d, ph)) if frames else None
+            r = test_type(hm, h.actuation, gt, trials, seed, timestep, scenes, max_trials, n_candidates=candidates,
+                          simulate_best=simulate_best, frames=cb)
+            runs[gt.number] = r.pop("runs")
+            rows.append(r)
     t2 = time.perf_counter()
     st = {"kind": kind, "joint_torque_nm": settings.joint_torque, "squeeze_deg": settings.squeeze_deg,
           "trials": int(trials), "repeats": int(trials),   # (repeats: the former name, read by the bench)
