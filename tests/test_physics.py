@@ -303,9 +303,10 @@ def test_the_gallery_table_has_grasps_held_with_physics(monkeypatch):
     # count the grasp test gives the entry's file and tips
     assert held is not None and not (isinstance(held, float) and np.isnan(held)), df.warnings.iloc[0]
     e = entry("ability_hand_right")
-    assert int(held) == held == gal.grasp_test(e["file"], tips=list(e["tips"]), seed=0).n_held
+    ref = gal.grasp_test(e["file"], tips=list(e["tips"]), seed=0)
+    assert int(held) == held == ref.n_held and df.held_rate_sum.iloc[0] == pytest.approx(ref.rate_sum, abs=1e-4)
     plain = run_gallery(samples=500, grasps=False, output=None, render_dir=None, names=["ability_hand_right"])
-    assert plain.grasps_held.isna().all()
+    assert plain.grasps_held.isna().all() and plain.held_rate_sum.isna().all()
     # the capability AI does not depend on the sampling: the same with either sample count
     assert plain.capability_ai.iloc[0] == df.capability_ai.iloc[0]
 
@@ -378,10 +379,11 @@ def test_reproduce_physics_column_rows(monkeypatch):
     from handopt.manifold.frozen import load_default
 
     fm = load_default()
-    assert math.isnan(rep.held_of(fm, "random")) and math.isnan(rep.held_of(fm, "human-test"))
-    assert rep.held_of(fm, "frh4-random", [{"hand": "frh4", "grasps_held": 3.0}]) == 3.0
+    assert all(math.isnan(v) for v in rep.held_of(fm, "random") + rep.held_of(fm, "human-test"))
+    assert rep.held_of(fm, "frh4-random", [{"hand": "frh4", "grasps_held": 3.0, "held_rate_sum": 4.5}]) == (3.0, 4.5)
     monkeypatch.setattr(rep, "grasp_test", functools.partial(rep.grasp_test, **SUBSET))
-    assert rep.held_of(fm, "michelangelo") == grasp_test("michelangelo", seed=0, **SUBSET).n_held
+    ref = grasp_test("michelangelo", seed=0, **SUBSET)
+    assert rep.held_of(fm, "michelangelo") == (ref.n_held, pytest.approx(ref.rate_sum, abs=1e-4))
 
 
 MJCF_CLASSES = """<mujoco><compiler angle="radian"/>

@@ -32,8 +32,8 @@ def register(sub) -> None:
     g.add_argument("--no-render", action="store_true", help="skip the renders")
     g.add_argument("--no-grasps", action="store_true", help="skip grasp reach (faster)")
     g.add_argument("--physics", action="store_true",
-                   help="also grasps held in physics (MuJoCo grasp test; one to five minutes a hand): column "
-                        "grasps_held")
+                   help="also grasps held in physics (MuJoCo grasp test; one to five minutes a hand): columns "
+                        "grasps_held and held_rate_sum")
     g.add_argument("--manifold")
     g.set_defaults(func=cmd_gallery)
 

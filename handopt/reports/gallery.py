@@ -19,8 +19,8 @@ from handopt.reports.render import render_hand
 pd = lazy("pandas")
 
 COLUMNS = ["hand", "actuators", "joints", "paper_ai", "faithful_ai", "capability_ai", "capability_auc",
-           "grasps_reached", "n_grasps", "grasps_held", "hand_length_mm", "documented_length_mm", "length_source",
-           "warnings"]
+           "grasps_reached", "n_grasps", "grasps_held", "held_rate_sum", "hand_length_mm", "documented_length_mm",
+           "length_source", "warnings"]
 
 
 def run_gallery(samples: int = 20000, seed: int = 0, output: str | Path = "results/gallery.csv",
@@ -29,7 +29,8 @@ def run_gallery(samples: int = 20000, seed: int = 0, output: str | Path = "resul
     """Score every gallery hand (paper AI, faithful AI, capability AI, grasps reached: what
     ``handopt.score(..., grasps=grasps, capability=True)`` gives) and write ``output`` (CSV,
     :data:`COLUMNS`) and, with ``render_dir``, ``<hand>.png`` drawn with its frames.  ``physics``:
-    also ``grasps_held``, the grasp test in MuJoCo (:mod:`handopt.physics.grasp`, seed ``seed``);
+    also ``grasps_held``, the grasp test in MuJoCo (:mod:`handopt.physics.grasp`, seed ``seed``), and its
+    ``held_rate_sum`` (the held rates summed over the types);
     a hand the MJCF model cannot be built for gets none and the reason among its warnings."""
     fm = manifold if isinstance(manifold, FrozenManifold) else load_default(None if manifold is None else str(manifold))
     rows = []
@@ -45,11 +46,11 @@ def run_gallery(samples: int = 20000, seed: int = 0, output: str | Path = "resul
         notes = list(h.warnings)
         if s.n_samples and (w := frame_warning(s.top_cell_share)):
             notes.append(w)
-        held = None
+        held = rate_sum = None
         if physics:
             try:
-                held = grasp_test(e["file"], tips=list(e["tips"]), manifold=fm, seed=seed,
-                                  workers=REPORT_WORKERS).n_held
+                gt = grasp_test(e["file"], tips=list(e["tips"]), manifold=fm, seed=seed, workers=REPORT_WORKERS)
+                held, rate_sum = gt.n_held, round(gt.rate_sum, 4)
             except SpecError as err:   # e.g. a joint moved by several drives: no MJCF model
                 # the file named relative to the checkout (or package), as any machine writes it
                 notes.append(f"grasps_held: none, {str(err).replace(e['file'], portable_path(e['file']))}")
@@ -59,6 +60,7 @@ def run_gallery(samples: int = 20000, seed: int = 0, output: str | Path = "resul
                      "capability_ai": round(cap.ai_capability, 3), "capability_auc": round(cap.capability_auc, 3),
                      "grasps_reached": reach.n_reached if reach is not None else None,
                      "n_grasps": reach.n_grasps if reach is not None else None, "grasps_held": held,
+                     "held_rate_sum": rate_sum,
                      "hand_length_mm": round(float(hl) * 1000, 1), "documented_length_mm": round(doc * 1000, 1),
                      "length_source": e.get("length_source", ""), "warnings": " | ".join(notes)})
         if render_dir:

@@ -81,15 +81,16 @@ RANDOM_CAPABILITY_HANDS = 5   # the random row's capability AI: the first 5 of t
 #                               on 2 cores; the paper AI of that row averages all 20)
 
 
-def held_of(fm, name: str, rows=()) -> float:
+def held_of(fm, name: str, rows=()) -> tuple[float, float]:
     """Grasps held in physics (:func:`handopt.physics.grasp.grasp_test`, seed 0) of a row of the
-    table: NaN for the random hands and the human test set; ``frh4-random`` is FRH-4 (the same hand
-    sampled otherwise), taken from ``rows``."""
+    table and its held rates summed over the types (``rate_sum``): NaN for the random hands and the
+    human test set; ``frh4-random`` is FRH-4 (the same hand sampled otherwise), taken from ``rows``."""
     if name in ("random", "human-test"):
-        return float("nan")
+        return float("nan"), float("nan")
     if name == "frh4-random":
-        return next(r["grasps_held"] for r in rows if r["hand"] == "frh4")
-    return float(grasp_test(name, manifold=fm, seed=0, workers=REPORT_WORKERS).n_held)
+        return next((r["grasps_held"], r["held_rate_sum"]) for r in rows if r["hand"] == "frh4")
+    r = grasp_test(name, manifold=fm, seed=0, workers=REPORT_WORKERS)
+    return float(r.n_held), round(r.rate_sum, 4)
 
 
 def capability_of(fm, name: str, hand_length: float | None = None) -> tuple[float, float]:
@@ -115,7 +116,8 @@ def capability_of(fm, name: str, hand_length: float | None = None) -> tuple[floa
 
 def reproduce(fm, results: Path = Path("results"), progress=None, physics: bool = False) -> pd.DataFrame:
     """The paper's table (``results/paper_table.csv``) and projection figures; ``physics``: also a
-    ``grasps_held`` column, the MuJoCo grasp test (seed 0) of every row that is a hand, at the
+    ``grasps_held`` column and its ``held_rate_sum`` (the held rates summed over the types), the
+    MuJoCo grasp test (seed 0) of every row that is a hand, at the
     hand's own length (FRH-4's encoding length is the paper's scoring device, not its size; the
     random row and the human test set are no hand: empty)."""
     results.mkdir(parents=True, exist_ok=True)
@@ -162,7 +164,7 @@ def reproduce(fm, results: Path = Path("results"), progress=None, physics: bool 
         row = {"hand": name, "ai": ai, "ai_sd": sd, "paper_ai": PAPER_AI[name], "n_samples": n,
                "hand_length_mm": hl * 1000, "ai_capability": cap[0], "capability_auc": cap[1]}
         if physics:
-            row["grasps_held"] = held_of(fm, name, rows)
+            row["grasps_held"], row["held_rate_sum"] = held_of(fm, name, rows)
         rows.append(row)
         if bar is not None:
             bar.update(1)
