@@ -290,6 +290,18 @@ def run_trial(scene: Scene, gt, rng, n_candidates: int = CANDIDATES, simulate_be
     return out
 
 
+def _whole_numbers(**values) -> None:
+    """Every value a whole number >= 1 (not a bool), else one error naming the field."""
+    for nm, v in values.items():
+        if not (isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= 1):
+            raise SpecError(f"{nm}: expected a whole number >= 1, got {v!r}")
+
+
+def is_held(k: int, n: int) -> bool:
+    """The verdict (step 4): the Wilson interval of ``k`` held in ``n`` reaches the held level."""
+    return wilson(k, n)[0] >= HELD_LEVEL
+
+
 def undecided(k: int, n: int) -> bool:
     """Does the Wilson interval of ``k`` held in ``n`` still contain the held level (step 5)?"""
     lo, hi = wilson(k, n)
@@ -316,9 +328,7 @@ def count_spread(rates, seeds: int = 10, stage: int = TRIALS, cap: int = MAX_TRI
     p = np.asarray(rates, float)
     if p.ndim != 1 or not np.all((p >= 0) & (p <= 1)):
         raise SpecError(f"rates: expected one rate in 0..1 per grasp type, got {rates!r}")
-    for nm, v in (("seeds", seeds), ("stage", stage), ("cap", cap), ("repeats", repeats)):
-        if not (isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= 1):
-            raise SpecError(f"{nm}: expected a whole number >= 1, got {v!r}")
+    _whole_numbers(seeds=seeds, stage=stage, cap=cap, repeats=repeats)
     rng = rng if rng is not None else np.random.default_rng(0)
     spreads, counts, trials = [], [], []
     for _ in range(repeats):
@@ -330,7 +340,7 @@ def count_spread(rates, seeds: int = 10, stage: int = TRIALS, cap: int = MAX_TRI
                 while (m := next_stage(k, n, stage, max(cap, stage))) is not None:
                     k += int(rng.binomial(m - n, pi))
                     n = m
-                held += wilson(k, n)[0] >= HELD_LEVEL
+                held += is_held(k, n)
                 trials.append(n)
             c.append(held)
         counts += c
@@ -376,7 +386,7 @@ def test_type(hm, actuation, gt, trials: int = TRIALS, seed: int = 0, timestep=N
             "load": gt.load,
             "objects": " / ".join(f"{o.name} ({o.dims_mm} mm, {1000 * o.mass:g} g)" for o in gt.objects),
             "trials": trials, "held_trials": int(k), "rate": k / trials, "ci_low": lo, "ci_high": hi,
-            "held": bool(lo >= HELD_LEVEL), "marginal": bool(lo < HELD_LEVEL <= hi and k > 0),
+            "held": is_held(k, trials), "marginal": bool(undecided(k, trials) and k > 0),
             "quality": float(np.median(q)) if q else 0.0, "contacts": shown["contacts"],
             "palm_pose": shown["palm_pose"], "penetration_mm": max(r["penetration_mm"] for r in out),
             "unstable_runs": int(sum(r["unstable"] for r in out)),
@@ -482,10 +492,8 @@ def grasp_test(hand, *, tips=None, palm=None, actuation=None, hand_length=None, 
     ``steps`` are accepted and play no part (the grasp is the hand's own, not the human's posture)."""
     if trials is None:
         trials, max_trials = TRIALS, (MAX_TRIALS if max_trials is None else max_trials)
-    for nm, v, lo in (("trials", trials, 1), ("candidates", candidates, 1), ("simulate_best", simulate_best, 1),
-                      ("workers", workers, 1)) + ((("max_trials", max_trials, 1),) if max_trials is not None else ()):
-        if not (isinstance(v, (int, np.integer)) and not isinstance(v, bool) and v >= lo):
-            raise SpecError(f"{nm}: expected a whole number >= {lo}, got {v!r}")
+    _whole_numbers(trials=trials, candidates=candidates, simulate_best=simulate_best, workers=workers,
+                   **({"max_trials": max_trials} if max_trials is not None else {}))
     if timestep is not None and not (isinstance(timestep, (int, float)) and 1e-5 <= timestep <= 0.01):
         raise SpecError(f"timestep: expected seconds in 1e-5..0.01, got {timestep!r}")
     t0 = time.perf_counter()
