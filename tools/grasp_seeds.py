@@ -28,7 +28,8 @@ def main(argv=None) -> int:
     p.add_argument("-o", "--output", default="results/grasps_held_seeds.png", help="PNG (the JSON goes beside it)")
     p.add_argument("--from-json", help="plot these recorded runs instead of running")
     p.add_argument("--simulate", nargs="*", type=int, metavar="CAP",
-                   help="print the count's spread over the seeds predicted from the pooled rates, per cap")
+                   help="print the count's spread over the seeds predicted from the pooled rates, per CAP "
+                        "(most trials a type, a count; none given: the recorded runs' own)")
     a = p.parse_args(argv)
     if a.from_json:
         runs = json.loads(Path(a.from_json).read_text())
